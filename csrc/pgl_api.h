@@ -176,23 +176,62 @@ int32_t pgl_vm_validate(const pgl_program *p);
 int32_t pgl_vm_run(const pgl_program *p, uint32_t *regs, int32_t nlanes, int64_t *budget);
 
 /* ---------------------------------------------------------------- surfaces -------- */
+/* Storage of one sample (a render target's elements, what the pipeline reads and
+ * writes).  The color storages are the texture texel classes (pgl_texel_class), so a
+ * single-sampled texture image is rendered into in place. */
 typedef enum {
     PGL_FMT_NONE = 0,
-    PGL_FMT_RGBA8 = 1,    /* 4 x uint8 per sample */
-    PGL_FMT_D24 = 2,      /* uint32 per sample, value in [0, 2^24-1] */
-    PGL_FMT_S8 = 3        /* uint8 per sample */
+    PGL_FMT_RGBA8 = 1,    /* 4 x uint8: unorm formats of at most 8 bits per channel */
+    PGL_FMT_D24 = 2,      /* uint32, depth in [0, 2^24-1] */
+    PGL_FMT_S8 = 3,       /* uint8 */
+    PGL_FMT_RGBA32F = 4,  /* 4 x float32: float formats, sRGB (linear values), RGB10_A2 */
+    PGL_FMT_RGBA32I = 5,  /* 4 x int32: signed integer formats */
+    PGL_FMT_RGBA32UI = 6, /* 4 x uint32: unsigned integer formats */
+    PGL_FMT_D16 = 7,      /* uint32, depth in [0, 2^16-1] */
+    PGL_FMT_D32F = 8      /* uint32 holding the float32 bits of a depth in [0, 1] (so it
+                             orders like the float) */
 } pgl_format;
 
+/* How a color surface's channels encode the internal format (what a write must
+ * round to, what blending reads).  bits[c] is per channel; absent channels (bit c of
+ * `absent`) belong to no channel of the format: never written, they keep the value
+ * the owner stored (G, B = 0 and A = 1 of ES 3.0 table 3.24). */
+typedef enum {
+    PGL_ENC_DEFAULT = 0,  /* the storage's own type: unorm8, float32, int32, uint32 */
+    PGL_ENC_UNORM = 1,    /* RGBA8: k / (2^bits - 1) with bits <= 8 stored as the 8-bit
+                             value of that fraction, round(k * 255 / (2^bits - 1))
+                             (RGBA4, RGB5_A1, RGB565); RGBA32F: the float32 of
+                             k / (2^bits - 1) (RGB10_A2) */
+    PGL_ENC_SRGB = 2,     /* RGBA32F: RGB are the linear values of 8-bit sRGB codes
+                             (ES 3.0 eq. 3.24), A unorm8 (SRGB8_ALPHA8) */
+    PGL_ENC_FLOAT = 3,    /* RGBA32F: each channel rounded to bits = 32, 16 (half), 11 or
+                             10 (the unsigned floats of R11F_G11F_B10F) */
+    PGL_ENC_INT = 4       /* RGBA32I / RGBA32UI: each channel kept to bits = 8, 16, 32 (or
+                             10, 2 for RGB10_A2UI); out-of-range values are converted as
+                             llvmpipe converts them (pgl_blend.c says how) */
+} pgl_encoding;
+
 /* Origin bottom-left (GL window coordinates).  Multisampled surfaces keep the samples
- * of one pixel together: sample s of pixel (x,y) is element (y*width + x)*samples + s. */
+ * of one pixel together: sample s of pixel (x,y) is element (y*width + x)*samples + s.
+ * A zeroed encoding/bits/absent is the storage's own type with every channel. */
 typedef struct {
     uint8_t *data;
     int32_t width, height;
     int32_t samples;          /* 1, 2, 4, 8 or 16 */
     int32_t format;           /* pgl_format */
+    int32_t encoding;         /* pgl_encoding (color formats) */
+    int32_t bits[4];          /* per channel, as the encoding says; 0: the storage's */
+    int32_t absent;           /* bit c set: the format has no channel c */
 } pgl_surface;
 
 /* ---------------------------------------------------------------- draw state ------ */
+typedef enum {
+    PGL_INTERP_SMOOTH = 0,    /* perspective-correct at the pixel centre */
+    PGL_INTERP_FLAT = 1,      /* the provoking vertex's bits, copied */
+    PGL_INTERP_CENTROID = 2   /* perspective-correct at a point covered by the primitive
+                                 (ES 3.0 §3.6.1), the centre when every sample is */
+} pgl_interp;
+
 typedef struct {
     int32_t enabled;          /* from the bound buffer; else `constant` is used */
     int32_t type;             /* GL enum: GL_FLOAT, GL_BYTE, ..., GL_INT_2_10_10_10_REV */
@@ -270,7 +309,7 @@ typedef struct {
     int32_t nvarying;                /* scalar varying words passed VS -> FS */
     const int32_t *vs_varying_regs;  /* nvarying: VS register of each word */
     const int32_t *fs_varying_regs;  /* nvarying: FS register it lands in */
-    const int32_t *varying_flat;     /* nvarying: 1 = flat (bits copied), 0 = smooth */
+    const int32_t *varying_interp;   /* nvarying: pgl_interp of each word */
 
     /* fragment stage */
     pgl_program fs;
@@ -327,7 +366,8 @@ int32_t pgl_draw_run(pgl_draw *d);
 typedef struct {
     pgl_surface color[8];
     int32_t color_mask[4];
-    float color_value[4];            /* converted per format */
+    float color_value[4];            /* unorm and float surfaces: converted per format */
+    uint32_t color_bits[4];          /* integer surfaces: the int32 / uint32 bits */
     pgl_surface depth;               /* format NONE = not cleared */
     float depth_value;               /* clamped to [0,1] */
     pgl_surface stencil;             /* format NONE = not cleared */
@@ -339,9 +379,14 @@ typedef struct {
 
 void pgl_clear(const pgl_clear_args *c);
 
-/* Reads a rectangle that lies inside the surface as RGBA8, bottom row first, resolving
- * multisampled surfaces by the box filter (rounded mean of the samples). */
-void pgl_read_rgba8(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32_t h,
-                    uint8_t *out, int64_t out_row_bytes);
+/* Reads the rectangle [x, x+w) x [y, y+h) of s into out, bottom row first, one
+ * element of the surface's storage per pixel (4 x uint8, 4 x float32, 4 x int32,
+ * 4 x uint32, uint32 depth or uint8 stencil; rows out_row_bytes apart).  Multisampled
+ * surfaces are resolved: RGBA8 by the box filter (the mean of the samples rounded half
+ * up), RGBA32F by the float mean, every other storage by taking sample 0 (ES 3.0 §4.3.3
+ * leaves integer, depth and stencil resolves to one sample).  Pixels outside the
+ * surface are left untouched in out. */
+void pgl_resolve(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32_t h,
+                 uint8_t *out, int64_t out_row_bytes);
 
 const char *pgl_version(void);

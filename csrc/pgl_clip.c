@@ -109,9 +109,9 @@ static void lerp(const pgl_front *f, const uint32_t *va, const uint32_t *vb, dou
     default: wf(dst, 2, w); break;
     }
     dst[PGL_REC_PSIZE] = va[PGL_REC_PSIZE];
-    const int32_t *flat = f->d->varying_flat;
+    const int32_t *interp = f->d->varying_interp;
     for (int32_t k = PGL_REC_VARY; k < PGL_REC_VARY + f->nvary; k++) {
-        if (flat && flat[k - PGL_REC_VARY]) {
+        if (interp && interp[k - PGL_REC_VARY] == PGL_INTERP_FLAT) {
             dst[k] = va[k];   /* bits are never blended; the back end reads `flat` */
         } else {
             double a = rf(from, k), b = rf(to, k);

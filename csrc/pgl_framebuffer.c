@@ -1,4 +1,4 @@
-/* pgl_framebuffer.c -- clear (ES 3.0 §4.2.3) and RGBA8 readback with the multisample
+/* pgl_framebuffer.c -- clear (ES 3.0 §4.2.3) and readback with the multisample
  * resolve.  Every access is clipped to the surface's own bounds.
  */
 #include <string.h>
@@ -86,13 +86,47 @@ void pgl_clear(const pgl_clear_args *c)
     }
 }
 
-/* Readback: a copy for single-sample surfaces; for multisampled ones the box filter,
- * the mean of the samples rounded half up: (sum + S/2) / S per channel.  Pixels
- * outside the surface are left untouched in out. */
-void pgl_read_rgba8(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32_t h,
-                    uint8_t *out, int64_t out_row_bytes)
+/* Bytes per sample of a storage, 0 for PGL_FMT_NONE or an unknown value. */
+static size_t element_bytes(int32_t format)
 {
-    if (s->format != PGL_FMT_RGBA8 || !s->data || w <= 0 || h <= 0)
+    switch (format) {
+    case PGL_FMT_RGBA8: case PGL_FMT_D24: case PGL_FMT_D16: case PGL_FMT_D32F: return 4;
+    case PGL_FMT_S8: return 1;
+    case PGL_FMT_RGBA32F: case PGL_FMT_RGBA32I: case PGL_FMT_RGBA32UI: return 16;
+    default: return 0;
+    }
+}
+
+/* One resolved pixel from its S samples p (pgl_api.h says which resolve). */
+static void resolve_pixel(int32_t format, const uint8_t *p, uint32_t S, uint8_t *out)
+{
+    if (format == PGL_FMT_RGBA8) {       /* rounded mean, (sum + S/2) / S */
+        for (int32_t c = 0; c < 4; c++) {
+            uint32_t sum = 0;
+            for (uint32_t k = 0; k < S; k++)
+                sum += p[4 * k + (uint32_t)c];
+            out[c] = (uint8_t)((sum + S / 2) / S);
+        }
+    } else if (format == PGL_FMT_RGBA32F) {   /* float mean, summed in sample order */
+        float v[4] = {0.0f, 0.0f, 0.0f, 0.0f}, t;
+        for (uint32_t k = 0; k < S; k++)
+            for (int32_t c = 0; c < 4; c++) {
+                memcpy(&t, p + 16 * k + 4 * (uint32_t)c, 4);
+                v[c] += t;
+            }
+        for (int32_t c = 0; c < 4; c++)
+            v[c] /= (float)S;
+        memcpy(out, v, 16);
+    } else {
+        memcpy(out, p, element_bytes(format));
+    }
+}
+
+void pgl_resolve(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32_t h,
+                 uint8_t *out, int64_t out_row_bytes)
+{
+    size_t E = element_bytes(s->format);
+    if (E == 0 || !s->data || w <= 0 || h <= 0)
         return;
     uint32_t S = (uint32_t)(s->samples > 0 ? s->samples : 1);
     for (int32_t j = 0; j < h; j++) {
@@ -104,17 +138,11 @@ void pgl_read_rgba8(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32
             int64_t sx = (int64_t)x + i;
             if (sx < 0 || sx >= s->width)
                 continue;
-            const uint8_t *p = s->data + ((size_t)sy * (size_t)s->width + (size_t)sx) * S * 4;
-            if (S == 1) {
-                memcpy(dst + 4 * (size_t)i, p, 4);
-                continue;
-            }
-            for (int32_t c = 0; c < 4; c++) {
-                uint32_t sum = 0;
-                for (uint32_t k = 0; k < S; k++)
-                    sum += p[4 * k + (uint32_t)c];
-                dst[4 * (size_t)i + (size_t)c] = (uint8_t)((sum + S / 2) / S);
-            }
+            const uint8_t *p = s->data + ((size_t)sy * (size_t)s->width + (size_t)sx) * S * E;
+            if (S == 1)
+                memcpy(dst + E * (size_t)i, p, E);
+            else
+                resolve_pixel(s->format, p, S, dst + E * (size_t)i);
         }
     }
 }

@@ -116,7 +116,7 @@ static void choose_inputs(pgl_backend *b, const pgl_draw *d)
         int32_t r = fs_reg(d, d->fs_varying_regs[k], 1);
         if (r < 0)
             continue;
-        if (d->varying_flat && d->varying_flat[k]) {
+        if (d->varying_interp && d->varying_interp[k] == PGL_INTERP_FLAT) {
             b->flat_k[b->nflat] = k;
             b->flat_reg[b->nflat++] = r;
         } else {

@@ -171,7 +171,7 @@ class Target:
         fs_regs = self.ffi.new("int32_t[]", list(range(nvary)) or [0])
         fl = self.ffi.new("int32_t[]", [1 if k in flat else 0 for k in range(nvary)] or [0])
         self.keep += [fs_regs, fl]
-        self.d.nvarying, self.d.fs_varying_regs, self.d.varying_flat = nvary, fs_regs, fl
+        self.d.nvarying, self.d.fs_varying_regs, self.d.varying_interp = nvary, fs_regs, fl
         self._program([(OP_MOV, 8 + c, c) for c in range(4)])
 
     def shader_const(self, rgba):
@@ -202,7 +202,7 @@ class Target:
         out = np.zeros((self.h, self.w, 4), np.uint8)
         s = self.ffi.new("pgl_surface *")
         self._surface(s, self.color, 1)
-        self.lib.pgl_read_rgba8(s, 0, 0, self.w, self.h,
+        self.lib.pgl_resolve(s, 0, 0, self.w, self.h,
                                 self.ffi.cast("uint8_t *", self.ffi.from_buffer(out)),
                                 self.w * 4)
         return out
@@ -783,7 +783,7 @@ def test_read_rgba8_rows_and_resolve(lib):
     out = np.full((2, 16), 7, np.uint8)       # row stride 16 bytes, 12 used
     s = t.ffi.new("pgl_surface *")
     t._surface(s, t.color, 1)
-    t.lib.pgl_read_rgba8(s, 1, 0, 2, 2, t.ffi.cast("uint8_t *", t.ffi.from_buffer(out)), 16)
+    t.lib.pgl_resolve(s, 1, 0, 2, 2, t.ffi.cast("uint8_t *", t.ffi.from_buffer(out)), 16)
     # bottom row first; (2,1) resolves to the rounded mean (510+2)/4 = 128, (1+2)/4 = 0
     assert tuple(out[1, 4:8]) == (128, 0, 0, 128)
     assert (out[:, 8:] == 7).all() and (out[0, :8] == 0).all()

@@ -201,7 +201,7 @@ class Harness:
         vr = ffi.new("int32_t[]", list(varying_regs) or [0])
         vf = ffi.new("int32_t[]", list(varying_flat or [0] * len(varying_regs)) or [0])
         keep += [vr, vf]
-        d.vs_varying_regs, d.fs_varying_regs, d.varying_flat = vr, vr, vf
+        d.vs_varying_regs, d.fs_varying_regs, d.varying_interp = vr, vr, vf
         d.mode, d.first, d.count, d.instance_count = mode, first, count, instance_count
         d.index_size = index_size
         if indices is not None:

@@ -40,7 +40,7 @@ def test_interpolation_must_match_in_300():
     assert "interpolation" in link_error(vs, fs)
     fs_flat = fs.replace("in float v", "flat in float v")
     p = link(vs, fs_flat)
-    assert p.ok and p.varying_flat == [1]
+    assert p.ok and p.varying_interp == [1]
 
 
 def test_version_mismatch():

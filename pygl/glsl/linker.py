@@ -53,6 +53,13 @@ def _interp(v):
     return v.interp or "smooth"
 
 
+def _interp_code(v):
+    """The pgl_interp of a fragment input (csrc/pgl_api.h)."""
+    if _interp(v) == "flat":
+        return 1                    # PGL_INTERP_FLAT
+    return 2 if v.centroid else 0   # PGL_INTERP_CENTROID, PGL_INTERP_SMOOTH
+
+
 def _match_varyings(vunit, funit):
     outs = {v.name: v for v in vunit.outputs}
     for v in funit.inputs:
@@ -309,7 +316,8 @@ def _link(vs, fs, bindings):
     f_used = emit.uses(fcode, fir.groups)
     vouts = _match_varyings(vunit, funit)
 
-    # varying words: (vs vreg, fs vreg, flat) for each word the fragment shader reads
+    # varying words: (vs vreg, fs vreg, PGL_INTERP_*) for each word the fragment shader
+    # reads; the fragment shader's qualifiers decide how it is interpolated
     varyings = []
     for v in funit.inputs:
         if v.name not in vouts:
@@ -318,7 +326,7 @@ def _link(vs, fs, bindings):
         vregs = vir.outputs[("out", v.name)]
         for fr, vr in zip(fregs, vregs):
             if fr in f_used:
-                varyings.append((vr, fr, 1 if _interp(v) == "flat" else 0))
+                varyings.append((vr, fr, _interp_code(v)))
     if len(varyings) > MAX_VARYING_WORDS:      # the VM's bound (pgl_api.h)
         _fail("too many varyings")
     linked = [v.type for v in funit.inputs if v.name in vouts]
@@ -390,7 +398,7 @@ def _place_fragment(prog, fir, fcode, f_used, outputs, varyings, uoffsets, disca
         regs = fir.inputs.get(key)
         if regs and f_used & set(regs):
             setattr(prog, attr, lay.block(regs, size))
-    for _, fr, flat in varyings:
+    for _, fr, _ in varyings:
         if fr not in lay.fixed:
             lay.block([fr], 1)
     for loc, regs, base, comps, name in outputs:
@@ -403,4 +411,4 @@ def _place_fragment(prog, fir, fcode, f_used, outputs, varyings, uoffsets, disca
         prog.discard_reg = lay.block([discard], 1)
     prog.fs, mapping = emit.encode(fcode, fir.groups, lay.fixed, lay.n, uoffsets)
     prog.fs_varying_regs = [mapping[fr] for _, fr, _ in varyings]
-    prog.varying_flat = [flat for _, _, flat in varyings]
+    prog.varying_interp = [interp for _, _, interp in varyings]

@@ -108,7 +108,7 @@ class LinkedProgram:
     # varyings, one entry per scalar word actually read by the fragment shader
     vs_varying_regs: List[int] = field(default_factory=list)
     fs_varying_regs: List[int] = field(default_factory=list)
-    varying_flat: List[int] = field(default_factory=list)
+    varying_interp: List[int] = field(default_factory=list)   # PGL_INTERP_*
     # fragment stage special registers (-1 = not used)
     frag_coord_reg: int = -1     # first of 4
     front_facing_reg: int = -1

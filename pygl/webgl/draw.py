@@ -65,7 +65,7 @@ def _draw_cache(ex):
     t.nvarying = len(L.vs_varying_regs)
     for field, values in (("vs_varying_regs", L.vs_varying_regs),
                           ("fs_varying_regs", L.fs_varying_regs),
-                          ("varying_flat", [int(f) for f in L.varying_flat])):
+                          ("varying_interp", L.varying_interp)):
         arr = ffi.new("int32_t[]", list(values) or [0])
         c.keep.append(arr)
         setattr(t, field, arr)

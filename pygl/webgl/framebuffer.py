@@ -71,7 +71,7 @@ class DefaultFramebuffer:
         bottom row first."""
         s = ffi.new("pgl_surface *")
         self.fill_surface(s, "color")
-        lib.pgl_read_rgba8(s, x, y, w, h, out, row_bytes)
+        lib.pgl_resolve(s, x, y, w, h, out, row_bytes)
 
     def to_numpy(self):
         """H x W x 4 uint8, top row first (the resolved drawing buffer)."""
