@@ -5,7 +5,8 @@
 Prints the median milliseconds per frame on each and the pygl/llvmpipe ratio, then the
 fixed costs (context creation, a trivial draw, compile+link) and shader execution speed
 (ns per fragment and per vertex for a flat, a Phong, a bilinear texture lookup and a
-50-iteration-loop shader).  The
+50-iteration-loop shader) and texture lookups per second (nearest, bilinear and
+trilinear 2D, a bilinear cube lookup: one lookup per fragment).  The
 reference runs through conformance/reference.py (WebGL calls over real GL), so both
 sides execute exactly the same calls.  Each frame ends with finish() and a 1-pixel
 readPixels so an asynchronous GL driver has really finished.
@@ -149,6 +150,13 @@ LOOP50 = """
 TEXTURE = "  vec3 c = texture(u_tex, v_in.xy * 0.37 + 0.5).rgb;\n"  # bilinear, 256x256
 SHADER_BODIES = {"flat": "  vec3 c = vec3(0.25, 0.5, 0.75);\n", "phong": LIGHTING,
                  "texture": TEXTURE, "loop50": LOOP50}
+# Texture lookups (issue 5): name -> (fragment body, 2D minification filter).  The 2D
+# texture is 256x256 and mipmapped; "trilinear" scales the coordinates so that at
+# 1024x1024 a pixel spans about 2.8 texels (LOD 1.5: two levels blended).
+TRILINEAR = "  vec3 c = texture(u_tex, v_in.xy * 5.66 + 0.5).rgb;\n"
+CUBE = "  vec3 c = texture(u_cube, vec3(v_in.xy, 1.0)).rgb;\n"
+TEXTURE_LOOKUPS = {"nearest": (TEXTURE, 0x2600), "bilinear": (TEXTURE, 0x2601),
+                   "trilinear": (TRILINEAR, 0x2703), "cube": (CUBE, 0x2601)}
 QUAD_VS = """#version 300 es
 in vec2 a_position;
 out vec3 v_in;
@@ -157,6 +165,7 @@ void main() { v_in = vec3(a_position, 1.5); gl_Position = vec4(a_position, 0.0, 
 BODY_FS = """#version 300 es
 precision highp float;
 uniform sampler2D u_tex;
+uniform samplerCube u_cube;
 in vec3 v_in;
 out vec4 outColor;
 void main() {
@@ -183,9 +192,11 @@ VERTEX_COUNT = 1 << 18
 
 
 class ShaderRun:
-    """One shader over the full screen (fragment) or over VERTEX_COUNT points (vertex)."""
+    """One shader over the full screen (fragment) or over VERTEX_COUNT points (vertex),
+    with a 256x256 mipmapped RGBA8 texture on unit 0 (minification filter min_filter)
+    and a 64x64 RGBA8 cube map on unit 1."""
 
-    def __init__(self, gl, stage, body):
+    def __init__(self, gl, stage, body, min_filter=0x2601):
         self.gl, self.stage = gl, stage
         if stage == "fragment":
             self.program = make_program(gl, QUAD_VS, BODY_FS % body)
@@ -197,12 +208,24 @@ class ShaderRun:
         self.vao = gl.createVertexArray()
         gl.bindVertexArray(self.vao)
         bind_floats(gl, self.program, "a_position", data, 2)
-        texels = np.random.default_rng(3).integers(0, 256, (256, 256, 4), dtype=np.uint8)
+        rng = np.random.default_rng(3)
         gl.bindTexture(gl.TEXTURE_2D, gl.createTexture())
         gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 256, 256, 0, gl.RGBA, gl.UNSIGNED_BYTE,
-                      texels)
-        for pname in (gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER):
-            gl.texParameteri(gl.TEXTURE_2D, pname, gl.LINEAR)
+                      rng.integers(0, 256, (256, 256, 4), dtype=np.uint8))
+        gl.generateMipmap(gl.TEXTURE_2D)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, min_filter)
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER,
+                         gl.NEAREST if min_filter == gl.NEAREST else gl.LINEAR)
+        gl.activeTexture(gl.TEXTURE1)
+        gl.bindTexture(gl.TEXTURE_CUBE_MAP, gl.createTexture())
+        for face in range(6):
+            gl.texImage2D(gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, gl.RGBA8, 64, 64, 0,
+                          gl.RGBA, gl.UNSIGNED_BYTE,
+                          rng.integers(0, 256, (64, 64, 4), dtype=np.uint8))
+        gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.LINEAR)
+        gl.activeTexture(gl.TEXTURE0)
+        gl.useProgram(self.program)
+        gl.uniform1i(gl.getUniformLocation(self.program, "u_cube"), 1)
 
     def draw(self):
         self.gl.useProgram(self.program)
@@ -217,6 +240,16 @@ def shader_speed(canvas_factory, size, frames):
         for name, body in SHADER_BODIES.items():
             ms = frame_ms(canvas_factory, lambda gl: ShaderRun(gl, stage, body), size, frames)
             out[f"{stage}_{name}_ns"] = ms * 1e6 / work
+    return out
+
+
+def texture_speed(canvas_factory, size, frames):
+    """Million texture lookups per second (one per fragment, whole pipeline included)."""
+    out = {}
+    for name, (body, min_filter) in TEXTURE_LOOKUPS.items():
+        ms = frame_ms(canvas_factory, lambda gl: ShaderRun(gl, "fragment", body, min_filter),
+                      size, frames)
+        out[f"lookups_{name}_M_per_s"] = size * size / (ms * 1e3)
     return out
 
 
@@ -291,7 +324,8 @@ def main():
         ref = frame_ms(ReferenceCanvas, scene, args.size, args.frames)
         print(f"{scene.name:24s} {ours:10.1f} {ref:12.1f} {ours / ref:7.2f}")
     if not args.only:
-        for measure in (overheads, lambda f: shader_speed(f, args.size, args.frames)):
+        for measure in (overheads, lambda f: shader_speed(f, args.size, args.frames),
+                        lambda f: texture_speed(f, args.size, args.frames)):
             ours, ref = measure(pygl.Canvas), measure(ReferenceCanvas)
             for key in ours:
                 print(f"{key:24s} {ours[key]:10.3f} {ref[key]:12.3f} {ours[key] / ref[key]:7.2f}")
