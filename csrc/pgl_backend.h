@@ -50,12 +50,52 @@ typedef struct {
 /* Per-fragment operations chosen once per draw.  mask[4] are per-lane sample masks of
  * one quad at (x, y); the functions clear the bits of samples that fail.  The color
  * stage writes a whole shaded batch: quads 0..nquads-1 of b->qx/qy/qmask, colors from
- * b->qrgba. */
+ * the shader's registers, each target (pgl_target) with its own variant. */
 typedef void (*pgl_ds_fn)(pgl_backend *b, int32_t x, int32_t y, int32_t back,
                           const float *z, uint32_t mask[4]);
 typedef void (*pgl_color_fn)(pgl_backend *b, int32_t nquads);
 
 typedef struct pgl_bands pgl_bands;
+
+/* What a color surface's channels hold (pgl_color_formats.c): the storage's class and
+ * the per-channel parameters of its encoding. */
+typedef enum {
+    PGL_CL_UNORM8 = 0,    /* RGBA8, 8 bits per channel */
+    PGL_CL_UNORM8_LOW,    /* RGBA8 with a channel of fewer bits (RGBA4, RGB5_A1, RGB565) */
+    PGL_CL_F32,           /* RGBA32F: float32 */
+    PGL_CL_F16,           /* RGBA32F: half floats */
+    PGL_CL_UF,            /* RGBA32F: unsigned 11/10-bit floats (R11F_G11F_B10F) */
+    PGL_CL_UNORM,         /* RGBA32F: unorm of bits[c] (RGB10_A2) */
+    PGL_CL_SRGB,          /* RGBA32F: sRGB RGB as linear floats, unorm8 alpha */
+    PGL_CL_INT,           /* RGBA32I, clamped to bits[c] */
+    PGL_CL_UINT,          /* RGBA32UI, clamped to bits[c] */
+    PGL_CL_NONE
+} pgl_color_class;
+
+typedef struct {
+    int32_t cls;                        /* pgl_color_class */
+    int32_t bits[4];                    /* UNORM8_LOW, UNORM, INT, UINT: bits; UF: mantissa
+                                           bits (6 or 5); else 8 or 32 */
+    uint32_t present;                   /* bit c: the format has channel c */
+    uint8_t requant[4][256];            /* UNORM8(_LOW): unorm8 -> stored unorm8 */
+    uint8_t blend_dst[4][256];          /* UNORM8_LOW: stored unorm8 -> the destination
+                                           value blending reads (bit replication) */
+} pgl_color_layout;
+
+/* One draw buffer the color stage writes, with its own variant. */
+typedef struct pgl_target pgl_target;
+typedef void (*pgl_target_fn)(pgl_backend *b, const pgl_target *t, int32_t nquads);
+struct pgl_target {
+    pgl_target_fn write;
+    uint8_t *data;
+    int32_t reg;                        /* first of the 4 FS color registers */
+    int32_t slot;                       /* its row of qrgba (8-bit targets) */
+    uint32_t wmask[4];                  /* per channel: 0xFFFFFFFF written, 0 kept (the
+                                           color mask and the absent channels folded) */
+    float k[4];                         /* float targets: the constant color (clamped to
+                                           [0, 1] for fixed-point ones) */
+    pgl_color_layout layout;
+};
 
 struct pgl_backend {
     pgl_draw *d;
@@ -84,21 +124,24 @@ struct pgl_backend {
     int32_t alpha_to_coverage;
 
     /* depth / stencil */
+    int32_t depth_format;               /* the depth surface's (D24 when there is none) */
     uint32_t depth_func_bits;           /* bit0 pass if <, bit1 if ==, bit2 if > */
     uint32_t stencil_func_bits[2];
     uint32_t stencil_ref[2], stencil_vmask[2];
     uint8_t stencil_op[2][3][256];      /* [face][sfail,dpfail,dppass][old] -> new,
                                            write mask already applied */
 
-    /* color write (pgl_blend.c) */
-    int32_t ncolor;                     /* the RGBA8 buffers with a shader output */
-    int32_t color_list[PGL_MAX_DRAW_BUFFERS];
+    /* color write (pgl_blend.c): one target per written draw buffer */
+    int32_t ntargets;
+    pgl_target targets[PGL_MAX_DRAW_BUFFERS];
+    int32_t any_blend;                  /* some target blends */
     uint32_t color_stages;              /* pgl_stage bits a call of color runs */
-    uint32_t color_write_mask;          /* RGBA8 byte mask of channels written */
     uint8_t blend_k[4];                 /* the constant color as unorm8 */
 
     /* fragment shader inputs */
     int32_t nsmooth, nflat;
+    int32_t ncentroid;                  /* the last ncentroid smooth words are centroid
+                                           (multisampled only; else they count as smooth) */
     int32_t smooth_k[PGL_MAX_VARYING_WORDS], smooth_reg[PGL_MAX_VARYING_WORDS];
     int32_t flat_k[PGL_MAX_VARYING_WORDS], flat_reg[PGL_MAX_VARYING_WORDS];
     int32_t frag_coord_reg, front_facing_reg, point_coord_reg, frag_depth_reg, discard_reg;
@@ -110,8 +153,8 @@ struct pgl_backend {
     int32_t qlive, qsamples;            /* its lanes with a covered sample, its samples */
     int32_t qx[PGL_BATCH_QUADS], qy[PGL_BATCH_QUADS], qback[PGL_BATCH_QUADS];
     uint32_t qmask[PGL_LANES];
-    uint8_t qrgba[PGL_MAX_DRAW_BUFFERS][PGL_LANES][4];  /* shader colors as unorm8
-                                                           RGBA bytes, per lane */
+    uint8_t qrgba[PGL_MAX_DRAW_BUFFERS][PGL_LANES][4];  /* 8-bit targets: shader colors
+                                                           as unorm8 RGBA bytes, per lane */
     float qz[PGL_LANES * PGL_MAX_SAMPLES];  /* late depth: per lane, per sample */
 
     /* Threads (pgl_bands.c).  The back end that receives primitives either rasterizes
@@ -162,7 +205,23 @@ void pgl_ds_choose(pgl_backend *b);
 
 /* pgl_blend.c */
 void pgl_color_choose(pgl_backend *b);
-void pgl_color_convert(pgl_backend *b, int32_t nquads);
+
+/* pgl_color_formats.c (see there for the rules and where they come from) */
+extern const float pgl_srgb_decode[256];
+int32_t pgl_color_layout_of(const pgl_surface *s, pgl_color_layout *l);   /* its cls */
+uint32_t pgl_unorm_bits(float v, int32_t n);     /* float -> n-bit unorm, llvmpipe's */
+uint32_t pgl_scale_bits(uint32_t u, int32_t src, int32_t dst);   /* narrows unorm bits */
+uint8_t pgl_expand8(uint32_t k, int32_t n);      /* n-bit k -> round(k * 255 / (2^n-1)) */
+uint32_t pgl_replicate(uint32_t k, int32_t n, int32_t to);   /* n -> to bits, replicated */
+float pgl_unorm_float(float v, int32_t n);       /* RGBA32F unorm channel of n bits */
+float pgl_half_trunc(float v);
+float pgl_ufloat_trunc(float v, int32_t mbits);
+uint32_t pgl_srgb_code(float linear);            /* linear -> 8-bit sRGB code */
+float pgl_encode_float(const pgl_color_layout *l, int32_t c, float v);   /* RGBA32F */
+uint32_t pgl_encode_int(const pgl_color_layout *l, int32_t c, uint32_t v);
+
+/* Depth in [0, 1] as the depth format stores it (D16, D24, D32F). */
+uint32_t pgl_depth_bits(int32_t format, float z);
 
 /* For the few bodies that are specialised by constant arguments (one per variant),
  * which the compiler must inline for the constants to fold. */
@@ -199,6 +258,56 @@ static inline uint8_t pgl_unorm8(float v)
 static inline uint32_t pgl_d24(float z)
 {
     return (uint32_t)rintf(z * 16777215.0f);
+}
+
+/* Depth to D16: llvmpipe's unorm rule for 16 bits (pgl_unorm_bits, which fits the
+ * float32 mantissa, unlike 24 bits); equal to llvmpipe for gl_FragDepth values at and
+ * next to the rounding ties (tests/test_backend_formats.py). */
+static inline uint32_t pgl_d16(float z)
+{
+    float t = z * (65535.0f / 65536.0f) + 128.0f;
+    uint32_t bits;
+    memcpy(&bits, &t, 4);
+    return bits & 0xFFFFu;
+}
+
+/* Depth to D32F: the float bits (z in [0, 1], +0 for zero, so uint32 order is float
+ * order). */
+static inline uint32_t pgl_d32f(float z)
+{
+    uint32_t bits;
+    memcpy(&bits, &z, 4);
+    return bits;
+}
+
+/* Channel c of v as an RGBA32F target of class cls stores it. */
+PGL_SPECIALISE float pgl_encode_channel(const pgl_color_layout *l, const int32_t cls,
+                                        int32_t c, float v)
+{
+    switch (cls) {
+    case PGL_CL_F16: return pgl_half_trunc(v);
+    case PGL_CL_UF: return pgl_ufloat_trunc(v, l->bits[c]);
+    case PGL_CL_UNORM: return pgl_unorm_float(v, l->bits[c]);
+    case PGL_CL_SRGB:
+        return c < 3 ? pgl_srgb_decode[pgl_srgb_code(v)] :
+                       (float)((double)pgl_unorm8(v) / 255.0);
+    default: return v;   /* F32 */
+    }
+}
+
+/* An integer channel of n bits (1..32): the int32 (is_signed) or uint32 bits v
+ * clamped to its range, as llvmpipe converts them. */
+PGL_SPECIALISE uint32_t pgl_clamp_int(uint32_t v, int32_t n, const int32_t is_signed)
+{
+    if (n >= 32)
+        return v;
+    if (!is_signed) {
+        uint32_t hi = (1u << n) - 1u;
+        return v < hi ? v : hi;
+    }
+    uint32_t hi = (1u << (n - 1)) - 1u, lo = ~hi;       /* as int32: hi, -hi - 1 */
+    uint32_t sv = v ^ 0x80000000u, shi = hi ^ 0x80000000u, slo = lo ^ 0x80000000u;
+    return sv < slo ? lo : sv > shi ? hi : v;           /* signed order via the bias */
 }
 
 static inline int32_t pgl_popcount(uint32_t v)

@@ -1,6 +1,11 @@
 /* pgl_depth_stencil.c -- the stencil test and the depth test (ES 3.0 §4.1.4, §4.1.5),
  * per sample, in integers.
  *
+ * Depth formats (pgl_depth_bits): D16 is llvmpipe's 16-bit unorm conversion (pgl_d16),
+ * D24 its 24-bit one (pgl_d24), D32F the float bits of the clamped depth; every one is
+ * compared as a uint32, which for D32F (nonnegative floats, +0 for zero) is the
+ * order of the floats.
+ *
  * Chosen once per draw (pgl_ds_choose): the stencil stage exists only with
  * stencil_test and a stencil surface, the depth stage only with depth_test and a depth
  * surface (otherwise the depth buffer is never touched), depth writes only with
@@ -58,10 +63,21 @@ static void stencil_setup(pgl_backend *b, int32_t face)
                 (uint8_t)((old & ~wm) | (stencil_op(ops[o], old, ref) & wm));
 }
 
+/* The depth stored for z (in [0, 1]) by the format zf, inlined per variant. */
+PGL_SPECIALISE uint32_t depth_bits(const int32_t zf, float z)
+{
+    return zf == PGL_FMT_D16 ? pgl_d16(z) : zf == PGL_FMT_D32F ? pgl_d32f(z) : pgl_d24(z);
+}
+
+uint32_t pgl_depth_bits(int32_t format, float z)
+{
+    return depth_bits(format, z);
+}
+
 PGL_SPECIALISE void ds_generic(pgl_backend *b, int32_t x, int32_t y, int32_t back,
                               const float *z, uint32_t mask[4], const int32_t do_stencil,
                               const int32_t do_depth, const int32_t depth_write,
-                              const int32_t single)
+                              const int32_t single, const int32_t zf)
 {
     pgl_draw *d = b->d;
     const int32_t S = single ? 1 : b->samples;
@@ -91,7 +107,7 @@ PGL_SPECIALISE void ds_generic(pgl_backend *b, int32_t x, int32_t y, int32_t bac
                 }
             }
             if (do_depth) {
-                uint32_t zi = pgl_d24(z[l * S + s]), zb;
+                uint32_t zi = depth_bits(zf, z[l * S + s]), zb;
                 memcpy(&zb, dbuf + 4 * i, 4);
                 if (!((zbits >> cmp3(zi, zb)) & 1u)) {
                     if (do_stencil)
@@ -115,30 +131,41 @@ PGL_SPECIALISE void ds_generic(pgl_backend *b, int32_t x, int32_t y, int32_t bac
     }
 }
 
-#define PGL_DS_VARIANT(name, st, dt, dw, ss)                                              \
+#define PGL_DS_VARIANT(name, st, dt, dw, ss, zf)                                          \
     static void name(pgl_backend *b, int32_t x, int32_t y, int32_t back, const float *z,  \
                      uint32_t mask[4])                                                    \
     {                                                                                     \
-        ds_generic(b, x, y, back, z, mask, st, dt, dw, ss);                               \
+        ds_generic(b, x, y, back, z, mask, st, dt, dw, ss, zf);                           \
     }
-PGL_DS_VARIANT(ds_stencil, 1, 0, 0, 0)
-PGL_DS_VARIANT(ds_depth, 0, 1, 0, 0)
-PGL_DS_VARIANT(ds_depth_write, 0, 1, 1, 0)
-PGL_DS_VARIANT(ds_stencil_depth, 1, 1, 0, 0)
-PGL_DS_VARIANT(ds_stencil_depth_write, 1, 1, 1, 0)
-PGL_DS_VARIANT(ds1_stencil, 1, 0, 0, 1)
-PGL_DS_VARIANT(ds1_depth, 0, 1, 0, 1)
-PGL_DS_VARIANT(ds1_depth_write, 0, 1, 1, 1)
-PGL_DS_VARIANT(ds1_stencil_depth, 1, 1, 0, 1)
-PGL_DS_VARIANT(ds1_stencil_depth_write, 1, 1, 1, 1)
+/* The variants of one depth format: stencil only (the format is unused), depth test,
+ * depth test and write, each with stencil, each multisampled and single-sampled. */
+#define PGL_DS_FORMAT(fmt, zf)                                                             \
+    PGL_DS_VARIANT(ds_stencil_##fmt, 1, 0, 0, 0, zf)                                       \
+    PGL_DS_VARIANT(ds_depth_##fmt, 0, 1, 0, 0, zf)                                         \
+    PGL_DS_VARIANT(ds_depth_write_##fmt, 0, 1, 1, 0, zf)                                   \
+    PGL_DS_VARIANT(ds_stencil_depth_##fmt, 1, 1, 0, 0, zf)                                 \
+    PGL_DS_VARIANT(ds_stencil_depth_write_##fmt, 1, 1, 1, 0, zf)                           \
+    PGL_DS_VARIANT(ds1_stencil_##fmt, 1, 0, 0, 1, zf)                                      \
+    PGL_DS_VARIANT(ds1_depth_##fmt, 0, 1, 0, 1, zf)                                        \
+    PGL_DS_VARIANT(ds1_depth_write_##fmt, 0, 1, 1, 1, zf)                                  \
+    PGL_DS_VARIANT(ds1_stencil_depth_##fmt, 1, 1, 0, 1, zf)                                \
+    PGL_DS_VARIANT(ds1_stencil_depth_write_##fmt, 1, 1, 1, 1, zf)
+PGL_DS_FORMAT(d16, PGL_FMT_D16)
+PGL_DS_FORMAT(d24, PGL_FMT_D24)
+PGL_DS_FORMAT(d32f, PGL_FMT_D32F)
+#undef PGL_DS_FORMAT
 #undef PGL_DS_VARIANT
 
-/* The variants, [single-sampled][stencil][depth + write]: depth 0 none, 1 test,
- * 2 test and write. */
-static const pgl_ds_fn ds_variants[2][2][3] = {
-    {{NULL, ds_depth, ds_depth_write}, {ds_stencil, ds_stencil_depth, ds_stencil_depth_write}},
-    {{NULL, ds1_depth, ds1_depth_write},
-     {ds1_stencil, ds1_stencil_depth, ds1_stencil_depth_write}}};
+/* [depth format: D16, D24, D32F][single-sampled][stencil][depth + write]: depth 0 none,
+ * 1 test, 2 test and write. */
+#define PGL_DS_ROW(fmt)                                                                    \
+    {{{NULL, ds_depth_##fmt, ds_depth_write_##fmt},                                        \
+      {ds_stencil_##fmt, ds_stencil_depth_##fmt, ds_stencil_depth_write_##fmt}},           \
+     {{NULL, ds1_depth_##fmt, ds1_depth_write_##fmt},                                      \
+      {ds1_stencil_##fmt, ds1_stencil_depth_##fmt, ds1_stencil_depth_write_##fmt}}}
+static const pgl_ds_fn ds_variants[3][2][2][3] = {PGL_DS_ROW(d16), PGL_DS_ROW(d24),
+                                                  PGL_DS_ROW(d32f)};
+#undef PGL_DS_ROW
 
 /* A surface usable with the draw's framebuffer geometry (else treated as absent, so a
  * mismatched surface can never be indexed out of bounds). */
@@ -152,7 +179,12 @@ void pgl_ds_choose(pgl_backend *b)
 {
     pgl_draw *d = b->d;
     int32_t stencil = d->stencil_test && surface_ok(b, &d->stencil, PGL_FMT_S8);
-    int32_t depth = d->depth_test && surface_ok(b, &d->depth, PGL_FMT_D24);
+    int32_t zf = d->depth.format;
+    int32_t zrow = zf == PGL_FMT_D16 ? 0 : zf == PGL_FMT_D32F ? 2 : 1;
+    int32_t zok = (zf == PGL_FMT_D16 || zf == PGL_FMT_D24 || zf == PGL_FMT_D32F) &&
+                  surface_ok(b, &d->depth, zf);
+    int32_t depth = d->depth_test && zok;
+    b->depth_format = zok ? zf : PGL_FMT_D24;
     int32_t write = depth && d->depth_mask;
     b->ds = NULL;
     b->ds_stages = 0;
@@ -165,6 +197,6 @@ void pgl_ds_choose(pgl_backend *b)
         b->depth_func_bits = func_bits(d->depth_func);
         b->ds_stages |= b->early ? PGL_STAGE_EARLY_DEPTH : PGL_STAGE_LATE_DEPTH;
     }
-    b->ds = ds_variants[b->samples == 1][stencil != 0][depth ? 1 + (write != 0) : 0];
+    b->ds = ds_variants[zrow][b->samples == 1][stencil != 0][depth ? 1 + (write != 0) : 0];
     b->need_z = depth || b->frag_coord_reg >= 0;
 }

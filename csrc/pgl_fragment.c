@@ -7,8 +7,13 @@
  * (x+1,y+1), y up.  A lane of a batched quad whose sample mask is 0 is a helper lane:
  * it runs the shader (derivatives need all four) and never writes anything.
  * One shader invocation per pixel, inputs at the pixel centre (ES 3.0 §3.6.1: any
- * location inside the pixel is allowed; centroid is not implemented yet); depth is
- * per sample, at each sample position.
+ * location inside the pixel is allowed); depth is per sample, at each sample position.
+ * Centroid varyings (multisampled only: single-sampled they are smooth, the centre
+ * being the sample) are taken at the centre when every sample of the pixel is covered
+ * and otherwise at the lowest-numbered covered sample, as llvmpipe does
+ * (lp_bld_interp.c calc_centroid_offsets); "covered" is the rasterized coverage after
+ * SAMPLE_COVERAGE, before the depth and stencil tests.  Helper lanes (no coverage)
+ * use the centre.  Only draws with a centroid varying run that code.
  */
 #include <string.h>
 #include "pgl_backend.h"
@@ -37,24 +42,59 @@ static void quad_barycentrics(const pgl_prim *p, int32_t x, int32_t y, float l1[
     }
 }
 
-/* Writes the shader inputs of the quad into lanes lane0..lane0+3: each input row's
- * four lanes computed in a local vector, then stored at once. */
-static void write_inputs(pgl_backend *b, int32_t x, int32_t y, int32_t lane0,
-                         const float l1[4], const float l2[4], const float zc[4])
+/* Smooth varying words [i0, i1) at barycentrics l1, l2 into lanes lane0..lane0+3. */
+PGL_SPECIALISE void write_smooth(pgl_backend *b, int32_t lane0, int32_t i0, int32_t i1,
+                                const float l1[4], const float l2[4], float w[4])
 {
     const pgl_prim *p = &b->prim;
-    uint32_t *regs = b->regs;
-    float w[4], inv[4], v[4];
+    float inv[4], v[4];
     for (int32_t l = 0; l < 4; l++) {
         w[l] = p->w0 + l1[l] * p->dw1 + l2[l] * p->dw2;
         inv[l] = 1.0f / w[l];
     }
-    for (int32_t i = 0; i < b->nsmooth; i++) {
+    for (int32_t i = i0; i < i1; i++) {
         float a0 = p->a0[i], d1 = p->d1[i], d2 = p->d2[i];
         for (int32_t l = 0; l < 4; l++)
             v[l] = (a0 + l1[l] * d1 + l2[l] * d2) * inv[l];
-        put4(regs, b->smooth_reg[i], lane0, v);
+        put4(b->regs, b->smooth_reg[i], lane0, v);
     }
+}
+
+/* The centroid varyings of the quad at (x, y) with coverage cover (see the top). */
+static void write_centroid(pgl_backend *b, int32_t x, int32_t y, int32_t lane0,
+                           const uint32_t cover[4], const float l1[4], const float l2[4])
+{
+    const pgl_prim *p = &b->prim;
+    float c1[4], c2[4], w[4];
+    for (int32_t l = 0; l < 4; l++) {
+        uint32_t m = cover[l];
+        c1[l] = l1[l];
+        c2[l] = l2[l];
+        if (m == 0 || m == b->all_samples)
+            continue;
+        int32_t s = 0;
+        while (!((m >> s) & 1u))
+            s++;
+        double fx = (double)(x + (l & 1)) + (double)b->sample_pos[s][0] / PGL_ONE - p->ox;
+        double fy = (double)(y + (l >> 1)) + (double)b->sample_pos[s][1] / PGL_ONE - p->oy;
+        c1[l] = (float)(p->l1x * fx + p->l1y * fy);
+        c2[l] = (float)(p->l2x * fx + p->l2y * fy);
+    }
+    write_smooth(b, lane0, b->nsmooth - b->ncentroid, b->nsmooth, c1, c2, w);
+}
+
+/* Writes the shader inputs of the quad into lanes lane0..lane0+3: each input row's
+ * four lanes computed in a local vector, then stored at once. */
+static void write_inputs(pgl_backend *b, int32_t x, int32_t y, int32_t lane0,
+                         const float l1[4], const float l2[4], const float zc[4],
+                         const uint32_t cover[4])
+{
+    const pgl_prim *p = &b->prim;
+    uint32_t *regs = b->regs;
+    float w[4], v[4];
+    write_smooth(b, lane0, 0, b->nsmooth - b->ncentroid, l1, l2, w);
+    if (b->ncentroid)
+        write_centroid(b, x, y, lane0, cover, l1, l2);
     for (int32_t i = 0; i < b->nflat; i++)
         put4_bits(regs, b->flat_reg[i], lane0, p->flat ? p->flat[b->flat_k[i]] : 0u);
     if (b->frag_coord_reg >= 0) {
@@ -161,7 +201,7 @@ PGL_SPECIALISE void quad_in(pgl_backend *b, const pgl_quad_plan pl, int32_t x, i
         return;
     int32_t q = b->nquads, lane0 = 4 * q;
     if (pl.has_inputs)
-        write_inputs(b, x, y, lane0, l1, l2, zc);
+        write_inputs(b, x, y, lane0, l1, l2, zc, cover);
     b->qx[q] = x;
     b->qy[q] = y;
     b->qback[q] = p->back;
@@ -300,9 +340,7 @@ void pgl_frag_flush(pgl_backend *b)
     }
     for (int32_t q = 0; b->late && q < n; q++)
         late_quad(b, q);
-    if (b->color) {
-        pgl_color_convert(b, n);
+    if (b->color)
         b->color(b, n);
-    }
     b->qlive = b->qsamples = 0;
 }

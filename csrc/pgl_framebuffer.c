@@ -1,5 +1,12 @@
 /* pgl_framebuffer.c -- clear (ES 3.0 §4.2.3) and readback with the multisample
  * resolve.  Every access is clipped to the surface's own bounds.
+ *
+ * A clear stores what a draw of the clear color stores (the conversions of
+ * pgl_color_formats.c; never dithered): unorm8 for 8-bit targets, narrowed for the
+ * low-precision ones; per encoding for float ones; the integer bits clamped to the
+ * channels for integer ones.  The color mask and the format's absent channels keep
+ * their values.  A resolved pixel of several samples is converted back to the format
+ * the same way, so it is a value the format can hold.
  */
 #include <string.h>
 #include "pgl_backend.h"
@@ -52,26 +59,53 @@ static void fill_rect(const pgl_surface *s, pgl_rect r, size_t elem, const uint8
     }
 }
 
+/* One element of surface s holding the clear color, and the bytes of it to keep
+ * (keep[b] = 0xFF); returns the element's size, 0 when nothing is written. */
+static size_t clear_element(const pgl_clear_args *c, const pgl_surface *s, uint8_t v[16],
+                            uint8_t keep[16])
+{
+    pgl_color_layout l;
+    int32_t cls = pgl_color_layout_of(s, &l);
+    size_t size = cls == PGL_CL_NONE ? 0 : s->format == PGL_FMT_RGBA8 ? 1 : 4;
+    int32_t any = 0;
+    for (int32_t k = 0; k < 4 && size; k++) {
+        int32_t written = c->color_mask[k] && ((l.present >> k) & 1u);
+        uint32_t w;
+        float f;
+        any |= written;
+        memset(keep + (size_t)k * size, written ? 0x00 : 0xFF, size);
+        switch (cls) {
+        case PGL_CL_UNORM8: case PGL_CL_UNORM8_LOW:
+            v[k] = l.requant[k][pgl_unorm8(c->color_value[k])];
+            break;
+        case PGL_CL_INT: case PGL_CL_UINT:
+            w = pgl_encode_int(&l, k, c->color_bits[k]);
+            memcpy(v + 4 * k, &w, 4);
+            break;
+        default:
+            f = pgl_encode_float(&l, k, c->color_value[k]);
+            memcpy(v + 4 * k, &f, 4);
+            break;
+        }
+    }
+    return any ? 4 * size : 0;
+}
+
 void pgl_clear(const pgl_clear_args *c)
 {
     for (int32_t i = 0; i < PGL_MAX_DRAW_BUFFERS; i++) {
         const pgl_surface *s = &c->color[i];
-        if (s->format != PGL_FMT_RGBA8 || !s->data)
-            continue;
-        uint8_t v[4], keep[4];
+        uint8_t v[16], keep[16];
+        size_t elem = s->data ? clear_element(c, s, v, keep) : 0;
         int32_t all = 1;
-        for (int32_t k = 0; k < 4; k++) {
-            v[k] = pgl_unorm8(c->color_value[k]);
-            keep[k] = c->color_mask[k] ? 0x00u : 0xFFu;
-            all &= c->color_mask[k] != 0;
-        }
-        if (c->color_mask[0] || c->color_mask[1] || c->color_mask[2] || c->color_mask[3])
-            fill_rect(s, clear_rect(c, s), 4, v, all ? NULL : keep);
+        for (size_t k = 0; k < elem; k++)
+            all &= keep[k] == 0;
+        if (elem)
+            fill_rect(s, clear_rect(c, s), elem, v, all ? NULL : keep);
     }
-    if (c->depth.format == PGL_FMT_D24 && c->depth.data) {
-        float z = c->depth_value;
-        z = pgl_clamp01(z);
-        uint32_t zi = pgl_d24(z);
+    int32_t zf = c->depth.format;
+    if ((zf == PGL_FMT_D16 || zf == PGL_FMT_D24 || zf == PGL_FMT_D32F) && c->depth.data) {
+        uint32_t zi = pgl_depth_bits(zf, pgl_clamp01(c->depth_value));
         uint8_t v[4];
         memcpy(v, &zi, 4);
         fill_rect(&c->depth, clear_rect(c, &c->depth), 4, v, NULL);
@@ -97,15 +131,17 @@ static size_t element_bytes(int32_t format)
     }
 }
 
-/* One resolved pixel from its S samples p (pgl_api.h says which resolve). */
-static void resolve_pixel(int32_t format, const uint8_t *p, uint32_t S, uint8_t *out)
+/* One resolved pixel from its S samples p (pgl_api.h says which resolve), converted
+ * back to the format l (low-precision unorm, half, RGB10_A2, sRGB...). */
+static void resolve_pixel(int32_t format, const pgl_color_layout *l, const uint8_t *p,
+                          uint32_t S, uint8_t *out)
 {
     if (format == PGL_FMT_RGBA8) {       /* rounded mean, (sum + S/2) / S */
         for (int32_t c = 0; c < 4; c++) {
             uint32_t sum = 0;
             for (uint32_t k = 0; k < S; k++)
                 sum += p[4 * k + (uint32_t)c];
-            out[c] = (uint8_t)((sum + S / 2) / S);
+            out[c] = l->requant[c][(sum + S / 2) / S];
         }
     } else if (format == PGL_FMT_RGBA32F) {   /* float mean, summed in sample order */
         float v[4] = {0.0f, 0.0f, 0.0f, 0.0f}, t;
@@ -115,7 +151,7 @@ static void resolve_pixel(int32_t format, const uint8_t *p, uint32_t S, uint8_t 
                 v[c] += t;
             }
         for (int32_t c = 0; c < 4; c++)
-            v[c] /= (float)S;
+            v[c] = pgl_encode_float(l, c, v[c] / (float)S);
         memcpy(out, v, 16);
     } else {
         memcpy(out, p, element_bytes(format));
@@ -129,6 +165,8 @@ void pgl_resolve(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32_t 
     if (E == 0 || !s->data || w <= 0 || h <= 0)
         return;
     uint32_t S = (uint32_t)(s->samples > 0 ? s->samples : 1);
+    pgl_color_layout l;
+    pgl_color_layout_of(s, &l);
     for (int32_t j = 0; j < h; j++) {
         int64_t sy = (int64_t)y + j;
         if (sy < 0 || sy >= s->height)
@@ -142,7 +180,7 @@ void pgl_resolve(const pgl_surface *s, int32_t x, int32_t y, int32_t w, int32_t 
             if (S == 1)
                 memcpy(dst + E * (size_t)i, p, E);
             else
-                resolve_pixel(s->format, p, S, dst + E * (size_t)i);
+                resolve_pixel(s->format, &l, p, S, dst + E * (size_t)i);
         }
     }
 }

@@ -106,24 +106,29 @@ static int32_t fs_reg(const pgl_draw *d, int32_t r, int32_t n)
     return (r >= 0 && (int64_t)r + n <= d->fs.nregs) ? r : -1;
 }
 
-/* Which varying words are interpolated: only those the FS reads, each smooth or flat. */
+/* Which varying words are interpolated: only those the FS reads, each smooth or flat;
+ * multisampled, the centroid words go last among the smooth ones (b->ncentroid). */
 static void choose_inputs(pgl_backend *b, const pgl_draw *d)
 {
     int32_t n = d->nvarying < 0 ? 0 : d->nvarying;
     if (n > PGL_MAX_VARYING_WORDS)
         n = PGL_MAX_VARYING_WORDS;
-    for (int32_t k = 0; k < n && d->fs_varying_regs; k++) {
-        int32_t r = fs_reg(d, d->fs_varying_regs[k], 1);
-        if (r < 0)
-            continue;
-        if (d->varying_interp && d->varying_interp[k] == PGL_INTERP_FLAT) {
-            b->flat_k[b->nflat] = k;
-            b->flat_reg[b->nflat++] = r;
-        } else {
-            b->smooth_k[b->nsmooth] = k;
-            b->smooth_reg[b->nsmooth++] = r;
+    for (int32_t pass = 0; pass < 2; pass++)
+        for (int32_t k = 0; k < n && d->fs_varying_regs; k++) {
+            int32_t r = fs_reg(d, d->fs_varying_regs[k], 1);
+            int32_t interp = d->varying_interp ? d->varying_interp[k] : PGL_INTERP_SMOOTH;
+            int32_t centroid = interp == PGL_INTERP_CENTROID && b->samples > 1;
+            if (r < 0 || centroid != (pass == 1))   /* centroid words on the second pass */
+                continue;
+            if (interp == PGL_INTERP_FLAT) {
+                b->flat_k[b->nflat] = k;
+                b->flat_reg[b->nflat++] = r;
+            } else {
+                b->smooth_k[b->nsmooth] = k;
+                b->smooth_reg[b->nsmooth++] = r;
+                b->ncentroid += centroid;
+            }
         }
-    }
     b->frag_coord_reg = fs_reg(d, d->frag_coord_reg, 4);
     b->front_facing_reg = fs_reg(d, d->front_facing_reg, 1);
     b->point_coord_reg = fs_reg(d, d->point_coord_reg, 2);
@@ -276,12 +281,37 @@ void pgl_setup_prim(pgl_backend *b, const pgl_vertex_out *const v[3], double ox,
                                 dzdy * (b->sample_pos[s][1] - PGL_HALF) / PGL_ONE);
 }
 
+/* The minimum resolvable difference r of the depth format (ES 3.0 §3.6.2), as llvmpipe
+ * takes it (lp_state_setup.c): for fixed-point formats 2 / (2^n - 1), twice one step
+ * (util_get_depth_format_mrd times its offset_units * mrd * 2: one step could vanish in
+ * the n-bit rounding, and §3.6.2 requires r to be resolvable); for D32F
+ * 2^(e - 23) with e the exponent of the largest |z| of the triangle's vertices (the
+ * spec's rule, llvmpipe's lp_do_offset_tri: exponent field minus 23, clamped at 0, so
+ * r = 0 when that |z| is below 2^-103). */
+static double offset_r(const pgl_backend *b, const pgl_vertex_out *const v[3])
+{
+    if (b->depth_format == PGL_FMT_D16)
+        return 2.0 / 65535.0;
+    if (b->depth_format != PGL_FMT_D32F)
+        return 2.0 / 16777215.0;
+    float m = 0.0f;
+    for (int32_t i = 0; i < 3; i++) {
+        float a = fabsf(v[i]->z);
+        m = a > m ? a : m;   /* NaN never wins */
+    }
+    uint32_t bits;
+    memcpy(&bits, &m, 4);
+    int32_t e = (int32_t)(bits & 0x7F800000u) - (23 << 23);
+    uint32_t rbits = e > 0 ? (uint32_t)e : 0u;
+    float r;
+    memcpy(&r, &rbits, 4);
+    return (double)r;
+}
+
 /* Polygon offset, ES 3.0 §3.6.2: o = factor * DZ + r * units, DZ = max(|dz/dx|,
- * |dz/dy|) from the plane, r the minimum resolvable difference: llvmpipe's
- * 2 / (2^24 - 1) for a 24-bit depth buffer (lp_state_setup.c offset_units * mrd * 2;
- * one step of 1/(2^24 - 1) could vanish in the 24-bit rounding, and §3.6.2 requires r
- * to be resolvable).  Triangles only (ES has no polygon modes). */
-static void polygon_offset(pgl_backend *b)
+ * |dz/dy|) from the plane, r per depth format (offset_r).  Triangles only (ES has no
+ * polygon modes). */
+static void polygon_offset(pgl_backend *b, const pgl_vertex_out *const v[3])
 {
     pgl_draw *d = b->d;
     if (!d->polygon_offset_enable)
@@ -291,7 +321,7 @@ static void polygon_offset(pgl_backend *b)
     double dzdy = fabs(p->l1y * p->dz1 + p->l2y * p->dz2);
     double dz = dzdx > dzdy ? dzdx : dzdy;
     p->zoffset = (float)((double)d->polygon_offset_factor * dz +
-                         (double)d->polygon_offset_units * (2.0 / 16777215.0));
+                         (double)d->polygon_offset_units * offset_r(b, v));
     if (p->zoffset != p->zoffset)
         p->zoffset = 0.0f;
     d->stats.stages |= PGL_STAGE_POLYGON_OFFSET;
@@ -338,7 +368,7 @@ void pgl_backend_triangle(pgl_backend *b, const pgl_vertex_out *v0, const pgl_ve
                    -(double)(Y[1] - Y[0]) / a, (double)(X[1] - X[0]) / a, flat);
     b->prim.facing = front ? 0xFFFFFFFFu : 0u;
     b->prim.back = !front;
-    polygon_offset(b);
+    polygon_offset(b, v);
     d->stats.primitives_rasterized++;
     d->stats.stages |= b->raster_stages;
     pgl_raster_polygon(b, X, Y, 3);

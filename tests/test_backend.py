@@ -19,7 +19,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CSRC = os.path.join(ROOT, "csrc")
 BACKEND_FILES = ["pgl_setup.c", "pgl_rasterize.c", "pgl_line.c", "pgl_point.c",
                  "pgl_fragment.c", "pgl_depth_stencil.c", "pgl_blend.c", "pgl_framebuffer.c",
-                 "pgl_bands.c"]
+                 "pgl_bands.c", "pgl_color_formats.c"]
 
 FAKE_VM = r"""
 #include "pgl_internal.h"
