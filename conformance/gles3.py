@@ -3,7 +3,13 @@
 Generated once from the Khronos GLES3/gl3.h header (Copyright 2013-2020 The Khronos
 Group Inc., SPDX-License-Identifier: MIT) so that the reference adapter needs no
 header at run time.  Appended by hand: the WebGL-only enums (WebGL 1.0 section 5.14,
-WebGL 2.0 section 3.7) and desktop glGetBufferSubData (ES has only glMapBufferRange).
+WebGL 2.0 section 3.7), the two constants of the WebGL 2 IDL that gl3.h spells as
+macros of other types (INVALID_INDEX, TIMEOUT_IGNORED), desktop glGetBufferSubData (ES
+has only glMapBufferRange) and the queries the adapter's framebuffer validation reads
+attachments and fragment outputs with: glGetTexLevelParameteriv, glGetProgramInterfaceiv
+and glGetProgramResourceiv (desktop GL 4.3, ES 3.1) and three GL 4.5 direct-state
+ones (glGetTextureLevelParameteriv, glGetTextureParameteriv,
+glGetNamedRenderbufferParameteriv).
 """
 
 ENUMS = {
@@ -635,6 +641,10 @@ ENUMS = {
     'UNPACK_COLORSPACE_CONVERSION_WEBGL': 0x9243,
     'BROWSER_DEFAULT_WEBGL': 0x9244,
     'MAX_CLIENT_WAIT_TIMEOUT_WEBGL': 0x9247,
+    # WebGL 2.0 IDL constants (gl3.h: GL_INVALID_INDEX 0xFFFFFFFFu, GL_TIMEOUT_IGNORED
+    # 0xFFFFFFFFFFFFFFFFull, which the IDL declares as the GLint64 -1)
+    'INVALID_INDEX': 0xFFFFFFFF,
+    'TIMEOUT_IGNORED': -1,
 }
 
 # C types of the prototypes below (khronos_*_t resolved for LP64 and LLP64 alike).
@@ -906,4 +916,10 @@ void glTexStorage2D(GLenum target, GLsizei levels, GLenum internalformat, GLsize
 void glTexStorage3D(GLenum target, GLsizei levels, GLenum internalformat, GLsizei width, GLsizei height, GLsizei depth);
 void glGetInternalformativ(GLenum target, GLenum internalformat, GLenum pname, GLsizei count, GLint *params);
 void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void *data);
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+void glGetTextureLevelParameteriv(GLuint texture, GLint level, GLenum pname, GLint *params);
+void glGetTextureParameteriv(GLuint texture, GLenum pname, GLint *params);
+void glGetNamedRenderbufferParameteriv(GLuint renderbuffer, GLenum pname, GLint *params);
+void glGetProgramInterfaceiv(GLuint program, GLenum programInterface, GLenum pname, GLint *params);
+void glGetProgramResourceiv(GLuint program, GLenum programInterface, GLuint index, GLsizei propCount, const GLenum *props, GLsizei count, GLsizei *length, GLint *params);
 """

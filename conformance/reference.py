@@ -23,6 +23,8 @@ Decisions, each verified on Mesa 22.3 llvmpipe (GL 4.5 core) when this was writt
   device selection (--driver) instead of a second, hand-made EGL context.
 * Desktop state a browser sets to get ES 3.0 behaviour, always on here:
   PRIMITIVE_RESTART_FIXED_INDEX (ES 3.0 2.9.1: restart at the all-ones index),
+  FRAMEBUFFER_SRGB (ES 3.0 4.1.8: writes to an sRGB attachment are always encoded,
+  blending in linear space; the drawing buffer is RGBA8, which it leaves alone),
   PROGRAM_POINT_SIZE (ES takes the point size from gl_PointSize),
   TEXTURE_CUBE_MAP_SEAMLESS (ES 3.0 3.8.9: cube maps are always seamless), and a
   default vertex array object standing in for WebGL's `null` VAO (a core profile has
@@ -44,6 +46,13 @@ Decisions, each verified on Mesa 22.3 llvmpipe (GL 4.5 core) when this was writt
   profile lacks, stored as R8 / RG8 (R16F.. for float types) with a texture swizzle,
   as ANGLE does.  copyTex* from the default framebuffer read its resolved color.
   OES_texture_float_linear is exposed: a core profile filters float textures.
+* Framebuffers, renderbuffers, blits and readPixels go through the WebGL validation
+  a browser adds on top of GL (reference_framebuffers.py says what and why: ES 3.0's
+  renderable formats and read pairs, WebGL's same-size and depth-equals-stencil
+  rules, INVALID_FRAMEBUFFER_OPERATION on what it finds incomplete).
+  EXT_color_buffer_float (and EXT_float_blend) are exposed: a core profile renders and
+  blends into float formats; the float formats become renderable once
+  getExtension("EXT_color_buffer_float") was called, as in a browser.
 
 `python -m conformance --driver N` (or PYGL_CONFORMANCE_EGL_DEVICE=N) picks EGL device
 N, e.g. a vendor's GPU; `--libegl PATH` (PYGL_CONFORMANCE_LIBEGL) picks the EGL
@@ -59,13 +68,14 @@ import cffi
 import numpy as np
 
 from . import gles3
+from .reference_framebuffers import FramebufferMixin
 
 __all__ = ["Canvas", "ReferenceUnavailable", "session"]
 
 E = gles3.ENUMS
 # desktop-only switches the adapter turns on (they are not WebGL enums)
 _DESKTOP = {"PROGRAM_POINT_SIZE": 0x8642, "TEXTURE_CUBE_MAP_SEAMLESS": 0x884F,
-            "MULTISAMPLE": 0x809D}
+            "MULTISAMPLE": 0x809D, "FRAMEBUFFER_SRGB": 0x8DB9}
 
 
 class ReferenceUnavailable(RuntimeError):
@@ -191,7 +201,7 @@ class WebGLShader(WebGLObject):
 
 
 class WebGLProgram(WebGLObject):
-    __slots__ = ("uniform_types",)
+    __slots__ = ("uniform_types", "output_kinds")
 
 
 class WebGLUniformLocation:
@@ -288,17 +298,16 @@ for _t in ["SAMPLER_2D", "SAMPLER_3D", "SAMPLER_CUBE", "SAMPLER_2D_SHADOW",
 # name unchanged (WebGL 2.0 IDL names; ES spells two of them with an f suffix).
 _SCALAR_CALLS = {
     "activeTexture", "blendColor", "blendEquation", "blendEquationSeparate", "blendFunc",
-    "blendFuncSeparate", "clear", "clearColor", "clearStencil", "colorMask", "cullFace",
+    "blendFuncSeparate", "clearColor", "clearStencil", "colorMask", "cullFace",
     "depthFunc", "depthMask", "disable", "enable", "disableVertexAttribArray",
-    "enableVertexAttribArray", "drawArrays", "drawArraysInstanced", "finish", "flush",
+    "enableVertexAttribArray", "finish", "flush",
     "frontFace", "generateMipmap", "isEnabled", "lineWidth", "polygonOffset",
     "sampleCoverage", "scissor", "stencilFunc", "stencilFuncSeparate", "stencilMask",
     "stencilMaskSeparate", "stencilOp", "stencilOpSeparate", "texParameteri",
     "texParameterf", "vertexAttrib1f", "vertexAttrib2f", "vertexAttrib3f",
     "vertexAttrib4f", "vertexAttribI4i", "vertexAttribI4ui", "vertexAttribDivisor",
-    "viewport", "copyBufferSubData", "renderbufferStorage",
-    "renderbufferStorageMultisample", "texStorage2D", "texStorage3D",
-    "checkFramebufferStatus", "clearDepth", "depthRange", "getError",
+    "viewport", "copyBufferSubData", "texStorage2D", "texStorage3D", "clearDepth",
+    "depthRange", "getError",
 }
 _RENAMED = {"clearDepth": "glClearDepthf", "depthRange": "glDepthRangef"}
 
@@ -307,13 +316,14 @@ _CAPS_OFF = ["BLEND", "CULL_FACE", "DEPTH_TEST", "POLYGON_OFFSET_FILL",
              "STENCIL_TEST", "RASTERIZER_DISCARD"]
 # desktop switches that give ES 3.0 behaviour (see the module docstring)
 _CAPS_ES = ["PRIMITIVE_RESTART_FIXED_INDEX", "PROGRAM_POINT_SIZE",
-            "TEXTURE_CUBE_MAP_SEAMLESS", "MULTISAMPLE", "DITHER"]
+            "TEXTURE_CUBE_MAP_SEAMLESS", "MULTISAMPLE", "DITHER", "FRAMEBUFFER_SRGB"]
 _PIXEL_STORE = ["PACK_ALIGNMENT", "UNPACK_ALIGNMENT", "PACK_ROW_LENGTH",
                 "PACK_SKIP_PIXELS", "PACK_SKIP_ROWS", "UNPACK_ROW_LENGTH",
                 "UNPACK_IMAGE_HEIGHT", "UNPACK_SKIP_PIXELS", "UNPACK_SKIP_ROWS",
                 "UNPACK_SKIP_IMAGES"]
 
-_EXTENSIONS = {"OES_texture_float_linear": type("OES_texture_float_linear", (), {})()}
+_EXTENSIONS = {name: type(name, (), {})() for name in (
+    "OES_texture_float_linear", "EXT_color_buffer_float", "EXT_float_blend")}
 
 _VERSION_RE = re.compile(r"\A(?:\s|//[^\n]*\n|/\*.*?\*/)*#\s*version\b", re.S)
 
@@ -627,8 +637,9 @@ class _DrawingBuffer:
 # ---------------------------------------------------------------------------
 # The context
 
-class WebGL2RenderingContext:
+class WebGL2RenderingContext(FramebufferMixin):
     """WebGL 2 (or 1: the same object, the caller keeps to the WebGL 1 subset)."""
+    _ffi = _ffi
 
     def __init__(self, canvas, kind, attributes):
         unknown = set(attributes) - set(_ATTR_DEFAULTS)
@@ -806,9 +817,13 @@ class WebGL2RenderingContext:
 
     def getExtension(self, name):
         """Extensions desktop GL provides natively: OES_texture_float_linear (a core
-        profile filters float textures)."""
+        profile filters float textures), EXT_color_buffer_float and EXT_float_blend
+        (it renders and blends into float formats); enabling EXT_color_buffer_float
+        makes the float formats renderable (reference_framebuffers.py)."""
         for ext in _EXTENSIONS:
             if ext.lower() == str(name).lower():
+                if ext == "EXT_color_buffer_float":
+                    self._color_buffer_float = True
                 return _EXTENSIONS[ext]
         return None
 
@@ -844,9 +859,8 @@ class WebGL2RenderingContext:
     def createSampler(self): return self._create("sampler")
     def createTransformFeedback(self): return self._create("transformfeedback")
     def deleteBuffer(self, o): self._delete("buffer", o)
-    def deleteFramebuffer(self, o): self._delete("framebuffer", o)
-    def deleteRenderbuffer(self, o): self._delete("renderbuffer", o)
     def deleteTexture(self, o): self._delete("texture", o)
+    def deleteRenderbuffer(self, o): self._delete("renderbuffer", o)
     def deleteVertexArray(self, o): self._delete("vertexarray", o)
     def deleteQuery(self, o): self._delete("query", o)
     def deleteSampler(self, o): self._delete("sampler", o)
@@ -878,47 +892,16 @@ class WebGL2RenderingContext:
     def bindBufferRange(self, target, index, buf, offset, size):
         self._f.glBindBufferRange(target, index, self._n(buf), offset, size)
 
-    def bindFramebuffer(self, target, fb):
-        self._f.glBindFramebuffer(target, self._fb.fbo if fb is None else fb._name)
-
     def bindVertexArray(self, vao):
         self._f.glBindVertexArray(self._default_vao if vao is None else vao._name)
 
     def bindTransformFeedback(self, target, tf):
         self._f.glBindTransformFeedback(target, self._n(tf))
 
-    def framebufferRenderbuffer(self, target, attachment, rbtarget, rb):
-        self._f.glFramebufferRenderbuffer(target, attachment, rbtarget, self._n(rb))
-
-    def framebufferTexture2D(self, target, attachment, textarget, tex, level):
-        self._f.glFramebufferTexture2D(target, attachment, textarget, self._n(tex), level)
-
-    def framebufferTextureLayer(self, target, attachment, tex, level, layer):
-        self._f.glFramebufferTextureLayer(target, attachment, self._n(tex), level, layer)
-
     def _default_bound(self, pname):
         cur = _ffi.new("GLint[1]")
         self._f.glGetIntegerv(E[pname], cur)
         return cur[0] == self._fb.fbo
-
-    def drawBuffers(self, buffers):
-        # the default framebuffer's BACK is our FBO's COLOR_ATTACHMENT0
-        if self._default_bound("DRAW_FRAMEBUFFER_BINDING"):
-            buffers = [E["COLOR_ATTACHMENT0"] if b == E["BACK"] else b for b in buffers]
-        self._f.glDrawBuffers(len(buffers), _ffi.new("GLenum[]", list(buffers)))
-
-    def readBuffer(self, src):
-        if src == E["BACK"] and self._default_bound("READ_FRAMEBUFFER_BINDING"):
-            src = E["COLOR_ATTACHMENT0"]
-        self._f.glReadBuffer(src)
-
-    def blitFramebuffer(self, *args):
-        read = _ffi.new("GLint[1]")
-        self._f.glGetIntegerv(E["READ_FRAMEBUFFER_BINDING"], read)
-        if read[0] == self._fb.fbo:
-            self._f.glBindFramebuffer(E["READ_FRAMEBUFFER"], self._fb.read_fbo())
-        self._f.glBlitFramebuffer(*args)
-        self._f.glBindFramebuffer(E["READ_FRAMEBUFFER"], read[0])
 
     # -- buffers ---------------------------------------------------------------
 
@@ -987,16 +970,43 @@ class WebGL2RenderingContext:
         self._f.glGetVertexAttribPointerv(index, pname, out)
         return int(_ffi.cast("intptr_t", out[0]))
 
+    # draws and clears on a framebuffer WebGL finds incomplete do nothing
+    # (INVALID_FRAMEBUFFER_OPERATION), nor draws that form a feedback loop or write an
+    # output of another type than its draw buffer's (INVALID_OPERATION):
+    # reference_framebuffers.py
+
+    def _drawable(self):
+        return self._complete(E["DRAW_FRAMEBUFFER"])
+
+    def _can_draw(self):
+        return self._drawable() and not self._feedback_loop() and \
+            self._outputs_match()
+
+    def drawArrays(self, mode, first, count):
+        if self._can_draw():
+            self._f.glDrawArrays(mode, first, count)
+
+    def drawArraysInstanced(self, mode, first, count, instances):
+        if self._can_draw():
+            self._f.glDrawArraysInstanced(mode, first, count, instances)
+
     def drawElements(self, mode, count, type, offset):
-        self._f.glDrawElements(mode, count, type, _ffi.cast("void *", offset))
+        if self._can_draw():
+            self._f.glDrawElements(mode, count, type, _ffi.cast("void *", offset))
 
     def drawElementsInstanced(self, mode, count, type, offset, instances):
-        self._f.glDrawElementsInstanced(mode, count, type, _ffi.cast("void *", offset),
-                                        instances)
+        if self._can_draw():
+            self._f.glDrawElementsInstanced(mode, count, type,
+                                            _ffi.cast("void *", offset), instances)
 
     def drawRangeElements(self, mode, start, end, count, type, offset):
-        self._f.glDrawRangeElements(mode, start, end, count, type,
-                                    _ffi.cast("void *", offset))
+        if self._can_draw():
+            self._f.glDrawRangeElements(mode, start, end, count, type,
+                                        _ffi.cast("void *", offset))
+
+    def clear(self, mask):
+        if self._drawable() and self._clear_allowed(mask):
+            self._f.glClear(mask)
 
     def clearBufferfv(self, buffer, drawbuffer, values, srcOffset=0):
         self._clear_buffer("glClearBufferfv", "f4", buffer, drawbuffer, values, srcOffset)
@@ -1008,11 +1018,13 @@ class WebGL2RenderingContext:
         self._clear_buffer("glClearBufferuiv", "u4", buffer, drawbuffer, values, srcOffset)
 
     def clearBufferfi(self, buffer, drawbuffer, depth, stencil):
-        self._f.glClearBufferfi(buffer, drawbuffer, depth, stencil)
+        if self._drawable():
+            self._f.glClearBufferfi(buffer, drawbuffer, depth, stencil)
 
     def _clear_buffer(self, fn, dtype, buffer, drawbuffer, values, offset):
         arr = np.ascontiguousarray(np.asarray(values, dtype).reshape(-1)[offset:])
-        getattr(self._f, fn)(buffer, drawbuffer, _buf(arr))
+        if self._drawable() and self._clear_buffer_allowed(buffer, drawbuffer, dtype):
+            getattr(self._f, fn)(buffer, drawbuffer, _buf(arr))
 
     def hint(self, target, mode):
         """GENERATE_MIPMAP_HINT is ES/WebGL state a core profile dropped: kept here.
@@ -1037,6 +1049,9 @@ class WebGL2RenderingContext:
             self._f.glPixelStorei(pname, int(param))
 
     def readPixels(self, x, y, width, height, format, type, pixels, dstOffset=0):
+        if not self._complete(E["READ_FRAMEBUFFER"]) or \
+                not self._read_allowed(width, height, format, type, pixels, dstOffset):
+            return
         read = _ffi.new("GLint[1]")
         self._f.glGetIntegerv(E["READ_FRAMEBUFFER_BINDING"], read)
         if read[0] == self._fb.fbo:
@@ -1254,7 +1269,10 @@ class WebGL2RenderingContext:
         self._tex_sub_image(3, target, level, (x, y, z), rest)
 
     def _from_default_read(self, call):
-        """call() with the default framebuffer's resolved color as the read source."""
+        """call() with the default framebuffer's resolved color as the read source
+        (nothing, and INVALID_FRAMEBUFFER_OPERATION, from an incomplete one)."""
+        if not self._complete(E["READ_FRAMEBUFFER"]):
+            return
         read = self._store("READ_FRAMEBUFFER_BINDING")
         if read == self._fb.fbo:
             self._f.glBindFramebuffer(E["READ_FRAMEBUFFER"], self._fb.read_fbo())
@@ -1336,6 +1354,7 @@ class WebGL2RenderingContext:
     def createProgram(self):
         obj = WebGLProgram(self._f.glCreateProgram())
         obj.uniform_types = {}
+        obj.output_kinds = None
         self._objects[("program", obj._name)] = obj
         return obj
 
@@ -1356,6 +1375,7 @@ class WebGL2RenderingContext:
     def linkProgram(self, program):
         self._f.glLinkProgram(program._name)
         program.uniform_types = {}
+        program.output_kinds = None     # read on the first draw (reference_framebuffers)
         count = self.getProgramParameter(program, E["ACTIVE_UNIFORMS"])
         for i in range(count or 0):
             info = self.getActiveUniform(program, i)
@@ -1585,6 +1605,11 @@ class WebGL2RenderingContext:
         if names.startswith("DRAW_BUFFER") and out[0] == E["COLOR_ATTACHMENT0"] \
                 and self._default_bound("DRAW_FRAMEBUFFER_BINDING"):
             return E["BACK"]
+        if names == "READ_BUFFER" and out[0] == E["COLOR_ATTACHMENT0"] \
+                and self._default_bound("READ_FRAMEBUFFER_BINDING"):
+            return E["BACK"]
+        if names == "IMPLEMENTATION_COLOR_READ_TYPE":
+            return self._implementation_read_pair()[1]
         return out[0]
 
     def _get_bools(self, pname, n):

@@ -49,3 +49,32 @@ class mat4:
             res[j] = m[0] * r[j][0] + m[1] * r[j][1] + m[2] * r[j][2]
         out[:] = res.reshape(16)
         return out
+
+    @staticmethod
+    def multiply(out, a, b):
+        """out = a * b (column-major: b's columns transformed by a)."""
+        ma = a.reshape(4, 4).astype(np.float64)  # row i = column i of the matrix
+        mb = b.reshape(4, 4).astype(np.float64)
+        out[:] = (mb @ ma).reshape(16)
+        return out
+
+    @staticmethod
+    def ortho(out, left, right, bottom, top, near, far):
+        lr, bt, nf = 1 / (left - right), 1 / (bottom - top), 1 / (near - far)
+        out[:] = 0.0
+        out[0], out[5], out[10], out[15] = -2 * lr, -2 * bt, 2 * nf, 1.0
+        out[12], out[13], out[14] = (left + right) * lr, (top + bottom) * bt, \
+            (far + near) * nf
+        return out
+
+    @staticmethod
+    def lookAt(out, eye, center, up):
+        e, c, u = (np.asarray(v, np.float64) for v in (eye, center, up))
+        z = e - c
+        z /= np.linalg.norm(z)
+        x = np.cross(u, z)
+        x /= np.linalg.norm(x)
+        y = np.cross(z, x)
+        out[:] = [x[0], y[0], z[0], 0, x[1], y[1], z[1], 0, x[2], y[2], z[2], 0,
+                  -x @ e, -y @ e, -z @ e, 1]
+        return out

@@ -10,9 +10,19 @@ of pygl/webgl/framebuffer.py (then it is smaller, as WebGL allows; see
 gl.drawingBufferWidth/Height).
 
 Output: to_numpy() gives the drawing buffer as it is stored (H x W x 4 uint8, top row
-first, premultiplied when premultipliedAlpha is true; alpha 255 for alpha:false);
-to_pil(), save() and _repr_png_ give the image a browser's toDataURL gives: colors
-un-premultiplied when the context is premultipliedAlpha with alpha on.
+first, multisampled buffers resolved; premultiplied when premultipliedAlpha is true, as
+drawn either way; alpha 255 for alpha:false); to_pil(), save(), toDataURL() and
+_repr_png_ give the image a browser's toDataURL gives: colors un-premultiplied
+(rounded c * 255 / a) when the context has premultipliedAlpha and alpha on, the stored
+colors otherwise.
+
+Presentation (WebGL 1.0 §2.2): each of to_numpy(), to_pil(), save(), toDataURL() and
+_repr_png_ *presents* the drawing buffer, as a browser composites it at the end of a
+frame.  With preserveDrawingBuffer:false (the default) the drawing buffer is then
+cleared (color 0 -- alpha 1 with alpha:false --, depth 1, stencil 0), so the next draw,
+clear or readPixels sees a cleared buffer, while what the call returned is what was
+drawn; until something is drawn again, further calls return that same presented image
+(the page keeps showing it).  preserveDrawingBuffer:true keeps the buffer as it is.
 """
 import base64
 import io
@@ -42,12 +52,29 @@ def unpremultiply(rgba):
     return out
 
 
+def _clear_drawing_buffer(fb):
+    """What a browser does to a preserveDrawingBuffer:false drawing buffer once it is
+    presented: color 0 (alpha 1 with alpha:false), depth 1, stencil 0, everything, with
+    no mask or scissor."""
+    from .webgl.framebuffer import DEPTH_ONE
+    fb.color[:] = 0
+    if not fb.has_alpha:
+        fb.color[3::4] = 255
+    if fb.depth is not None:
+        fb.depth[:] = DEPTH_ONE
+    if fb.stencil is not None:
+        fb.stencil[:] = 0
+    fb.written(color=True, depth=fb.depth is not None, stencil=fb.stencil is not None)
+
+
 class Canvas:
     def __init__(self, width=300, height=150):
         self._width = _dimension(width, "width")
         self._height = _dimension(height, "height")
         self._context = None
         self._context_type = None
+        self._shown = None               # the presented image and the drawing
+        self._shown_version = None       # buffer's version when it was presented
 
     def __repr__(self):
         return f"<Canvas {self._width}x{self._height}>"
@@ -81,6 +108,7 @@ class Canvas:
         return self._height
 
     def _resized(self):
+        self._shown = None               # the new drawing buffer was never presented
         if self._context is not None:
             self._context._resize(self._width, self._height)
 
@@ -103,14 +131,30 @@ class Canvas:
 
     # -------------------------------------------------------------------- output --
     def to_numpy(self):
-        """The drawing buffer, H x W x 4 uint8, top row first (multisampled buffers
-        resolved); transparent black before a context exists."""
-        if self._context is None:
+        """The presented drawing buffer, H x W x 4 uint8, top row first (multisampled
+        buffers resolved; see the module docstring for presentation); transparent black
+        before a context exists."""
+        return self._present().copy()
+
+    def _present(self):
+        """Presents the drawing buffer (module docstring) and returns its image."""
+        ctx = self._context
+        if ctx is None:
             return np.zeros((self._height, self._width, 4), dtype=np.uint8)
-        return self._context._fb.to_numpy()
+        fb = ctx._fb
+        # fb.version: how many times the drawing buffer was written (bumped by
+        # DefaultFramebuffer.written and by a resize)
+        version = fb.version
+        if self._shown is not None and self._shown_version == version:
+            return self._shown           # nothing drawn since it was presented
+        image = fb.to_numpy()
+        if not ctx._attrs["preserveDrawingBuffer"]:
+            _clear_drawing_buffer(fb)
+        self._shown, self._shown_version = image, fb.version
+        return image
 
     def _display_rgba(self):
-        rgba = self.to_numpy()
+        rgba = self._present()
         ctx = self._context
         if ctx is not None:
             attrs = ctx._attrs

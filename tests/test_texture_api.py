@@ -714,9 +714,10 @@ def test_cube_completeness():
 
 def test_webgl1_float_half_float_and_depth_extensions():
     gl = ctx("webgl")
-    assert gl.getSupportedExtensions() == sorted([
-        "EXT_texture_filter_anisotropic", "OES_texture_float", "OES_texture_float_linear",
-        "OES_texture_half_float", "OES_texture_half_float_linear", "WEBGL_depth_texture"])
+    # the texture extensions among them (tests/test_extensions.py checks the whole list)
+    assert {"EXT_texture_filter_anisotropic", "OES_texture_float", "OES_texture_float_linear",
+            "OES_texture_half_float", "OES_texture_half_float_linear",
+            "WEBGL_depth_texture"} <= set(gl.getSupportedExtensions())
     t = bound(gl)
     gl.texImage2D(GL.TEXTURE_2D, 0, GL.RGBA, 1, 1, 0, GL.RGBA, GL.FLOAT, None)
     assert err(gl) == GL.INVALID_ENUM
@@ -750,8 +751,9 @@ def test_webgl1_float_half_float_and_depth_extensions():
 
 def test_webgl2_float_linear_extension():
     gl = ctx()
-    assert gl.getSupportedExtensions() == ["EXT_texture_filter_anisotropic",
-                                           "OES_texture_float_linear"]
+    names = gl.getSupportedExtensions()      # the texture ones among them
+    assert {"EXT_texture_filter_anisotropic", "OES_texture_float_linear"} <= set(names)
+    assert not {"OES_texture_float", "OES_texture_half_float"} & set(names)
     assert gl.getExtension("OES_texture_float") is None
     t = bound(gl)
     gl.texImage2D(GL.TEXTURE_2D, 0, GL.R32F, 1, 1, 0, GL.RED, GL.FLOAT, None)

@@ -188,9 +188,11 @@ def test_error_flags_once_each_oldest_first():
 
 def test_extensions():
     gl = ctx()
-    # WebGL 2: the texture extensions that apply to it (the others are core in WebGL 2)
-    assert gl.getSupportedExtensions() == ["EXT_texture_filter_anisotropic",
-                                           "OES_texture_float_linear"]
+    # WebGL 2: the texture extensions that apply to it (the others are core in WebGL 2;
+    # tests/test_extensions.py checks the whole list)
+    names = gl.getSupportedExtensions()
+    assert {"EXT_texture_filter_anisotropic", "OES_texture_float_linear"} <= set(names)
+    assert "OES_texture_float" not in names and names == sorted(names)
     assert gl.getExtension("OES_texture_float") is None
     with pytest.raises(TypeError):
         gl.getExtension(None)

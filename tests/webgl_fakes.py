@@ -47,7 +47,7 @@ class FakeCompiler:
         self.result = result if result is not None else linked()
         self.bindings = None
 
-    def compile_shader(self, source, stage, webgl_version=2):
+    def compile_shader(self, source, stage, webgl_version=2, extensions=frozenset()):
         ok = "error" not in source
         return CompiledShader(stage=stage, version=300 if source.startswith(
             "#version 300 es") else 100, ok=ok,

@@ -19,10 +19,13 @@ from .program import CompiledShader, LinkedProgram
 
 __all__ = ["compile_shader", "link_program", "CompiledShader", "LinkedProgram"]
 
-# GLSL extensions a shader may #extension-enable.
-EXTENSIONS = frozenset(["GL_OES_standard_derivatives"])
+# GLSL extensions every WebGL 2 context allows: ES 3.0 has derivatives built in, and
+# Chrome (ANGLE's WebGL 2 validator) accepts `#extension GL_OES_standard_derivatives` in
+# ESSL 1.00 shaders of a WebGL 2 context without getExtension (which returns null there).
+WEBGL2_EXTENSIONS = frozenset(["GL_OES_standard_derivatives"])
 
-# Compiles are pure functions of (source, stage): a repeated compile is a dict lookup
+# Compiles are pure functions of (source, stage, webgl_version, extensions): a repeated
+# compile is a dict lookup
 # (issue 4: under 1 ms when the same sources come again).  Bounded so a page that
 # generates shaders cannot grow it without limit.
 _CACHE_MAX = 256
@@ -36,13 +39,20 @@ def _bounded_put(cache, key, value):
     cache[key] = value
 
 
-def compile_shader(source: str, stage: str, webgl_version: int = 2) -> CompiledShader:
+def compile_shader(source: str, stage: str, webgl_version: int = 2,
+                   extensions=frozenset()) -> CompiledShader:
     """Compiles one shader; stage is "vertex" or "fragment"; webgl_version (1 or 2)
-    is the context's, which sets WebGL's token-length limit."""
-    key = (source, stage, webgl_version)
+    is the context's, which sets WebGL's token-length limit; extensions: the GLSL
+    extension names the context allows besides WEBGL2_EXTENSIONS in WebGL 2 (in WebGL
+    1: "GL_OES_standard_derivatives" once OES_standard_derivatives is enabled): only
+    these may be #extension-enabled, and only these are predefined as macros (GLSL ES
+    1.00 / 3.00 section 3.4)."""
+    extensions = frozenset(extensions) | (WEBGL2_EXTENSIONS if webgl_version == 2
+                                          else frozenset())
+    key = (source, stage, webgl_version, extensions)
     hit = _compile_cache.get(key)
     if hit is None:
-        hit = _compile(source, stage, webgl_version)
+        hit = _compile(source, stage, webgl_version, extensions)
         _bounded_put(_compile_cache, key, hit)
     return hit
 
@@ -53,19 +63,19 @@ def compile_shader(source: str, stage: str, webgl_version: int = 2) -> CompiledS
 _RECURSION_LIMIT = 20000
 
 
-def _compile(source, stage, webgl_version):
+def _compile(source, stage, webgl_version, extensions):
     old = sys.getrecursionlimit()
     sys.setrecursionlimit(max(old, _RECURSION_LIMIT))
     try:
-        return _compile_passes(source, stage, webgl_version)
+        return _compile_passes(source, stage, webgl_version, extensions)
     finally:
         sys.setrecursionlimit(old)
 
 
-def _compile_passes(source, stage, webgl_version):
+def _compile_passes(source, stage, webgl_version, extensions):
     diag = Diagnostics()
     limit = MAX_TOKEN_LENGTH_WEBGL1 if webgl_version == 1 else MAX_TOKEN_LENGTH
-    pp = preprocess(source, stage, diag, EXTENSIONS, limit)
+    pp = preprocess(source, stage, diag, extensions, limit, webgl_version)
     unit = None
     tu = parse(pp.tokens, diag) if not diag.has_errors else None
     if tu is not None:
@@ -77,7 +87,7 @@ def _compile_passes(source, stage, webgl_version):
         if unit.main is None:
             # GLSL makes this a link error; ANGLE (what a browser runs) fails the
             # compile already, with this message
-            diag.error(0, "", "Missing main()")
+            diag.global_error("Missing main()")
         elif not unit.undefined:      # else the link fails; there is nothing to inline
             try:
                 code = lower(unit)

@@ -239,12 +239,17 @@ _FUNCTIONS = _all_functions()
 TEXTURE_FUNCTIONS = frozenset(f.name for f in _FUNCTIONS if f.params and f.params[0].is_sampler)
 
 
+# GL_OES_standard_derivatives gives GLSL ES 1.00 fragment shaders the 3.00 derivatives.
+DERIVATIVES = "GL_OES_standard_derivatives"
+DERIVATIVE_FUNCTIONS = frozenset(("dFdx", "dFdy", "fwidth"))
+
+
 def builtin_functions(version, stage, derivatives=False):
     """name -> [BuiltinFunction] visible to a shader of this version and stage."""
     table = {}
     for f in _FUNCTIONS:
         if f.version > version:
-            if not (derivatives and f.name in ("dFdx", "dFdy", "fwidth")):
+            if not (derivatives and f.name in DERIVATIVE_FUNCTIONS):
                 continue
         if f.last_version < version:
             continue

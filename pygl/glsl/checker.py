@@ -8,7 +8,7 @@ Expressions are checked by the ExpressionChecker mixin (check_expr.py).  The res
 a Unit (symbols.py), the checked program lower.py consumes.
 """
 from . import ast
-from .builtins import builtin_functions, builtin_variables
+from .builtins import DERIVATIVE_FUNCTIONS, DERIVATIVES, builtin_functions, builtin_variables
 from .check_expr import ExpressionChecker
 from .symbols import Func, TypeSym, Unit, Var
 from .types import BOOL, FLOAT, INT, TYPE_NAMES, TYPES_300, UINT, VOID, StructDef, Type
@@ -19,6 +19,7 @@ INTERP = ("flat", "smooth")
 PRECISION_WORDS = ("highp", "mediump", "lowp")
 MAX_WORDS = 1 << 14      # scalar words of one variable (a browser refuses far less)
 MAX_CALL_DEPTH = 256
+_FRAG_OUTPUTS = ("gl_FragColor", "gl_FragData")
 MAX_BLOCK_BYTES = 65536  # MAX_UNIFORM_BLOCK_SIZE (webgl/context.py reports the same)
 
 
@@ -27,9 +28,12 @@ class Checker(ExpressionChecker):
         self.diag, self.version, self.stage = diag, version, stage
         self.unit = Unit(version, stage)
         self.extensions = extensions or {}
-        # the extension's functions exist while it is enabled (GLSL ES 1.00 §3.4)
-        derivs = stage == "fragment" and self.extensions.get(
-            "GL_OES_standard_derivatives") in ("enable", "require", "warn")
+        # the extension's functions exist while it is enabled (GLSL ES 1.00 §3.4); with
+        # 'warn' every use of one is a warning.  3.00 has them built in.
+        derivs_as = self.extensions.get(DERIVATIVES) if version == 100 else None
+        derivs = stage == "fragment" and derivs_as in ("enable", "require", "warn")
+        self.warn_on_use = DERIVATIVE_FUNCTIONS if derivs and derivs_as == "warn" \
+            else frozenset()
         self.builtin_funcs = builtin_functions(version, stage, derivs)
         self.scopes = [{}]
         self.precision = [{"int": "mediump" if stage == "fragment" else "highp",
@@ -51,6 +55,20 @@ class Checker(ExpressionChecker):
             self.scopes[0][name] = v
         self.scopes[0]["gl_DepthRange"] = depth_range_var()
         self.scopes.append({})      # the shader's global scope
+
+    def ex_Ident(self, e):
+        t = super().ex_Ident(e)
+        # GLSL ES 1.00 §7.2: not both gl_FragColor and gl_FragData; reported at each
+        # use once both are used, as ANGLE does (the log needs a line: 0:LINE)
+        b = self.unit.builtins
+        if e.name in _FRAG_OUTPUTS and all(n in b for n in _FRAG_OUTPUTS):
+            self.error(e.line, e.name, "cannot use both gl_FragData and gl_FragColor")
+        return t
+
+    def bind_call(self, e, f, arg_types):
+        if f.builtin and f.name in self.warn_on_use:
+            self.warning(e.line, DERIVATIVES, "extension is being used")   # as ANGLE
+        return super().bind_call(e, f, arg_types)
 
     # ---- diagnostics ---------------------------------------------------------------
     def error(self, line, token, msg):
@@ -238,9 +256,6 @@ class Checker(ExpressionChecker):
         return t, mq
 
     def finish(self):
-        b = self.unit.builtins
-        if "gl_FragColor" in b and "gl_FragData" in b:   # GLSL ES 1.00 §7.2
-            self.error(0, "gl_FragColor", "cannot use both gl_FragData and gl_FragColor")
         main = [f for f in self.user_funcs.get("main", []) if f.defn is not None]
         self.unit.main = main[0] if main else None
         if not self.check_recursion() and self.unit.main is not None:

@@ -222,9 +222,11 @@ def _text(tokens):
 
 
 class _Preprocessor:
-    def __init__(self, source, stage, diag, extensions_supported, max_token_length):
+    def __init__(self, source, stage, diag, extensions_supported, max_token_length,
+                 webgl_version):
         self.diag = diag
         self.stage = stage
+        self.webgl_version = webgl_version
         self.supported = frozenset(extensions_supported)
         self.toks = scan(source, max_token_length)
         self.pos = 0
@@ -726,9 +728,13 @@ class _Preprocessor:
             # GLSL ES 3.00 section 3.4: #extension must precede all non-preprocessor
             # tokens.  GLSL ES 1.00 does not say so, but a WebGL 2 context (ANGLE's
             # WEBGL2 spec) applies the rule to 1.00 shaders too; only WebGL 1 warns.
-            self.error(dtok, "extension directive must occur before any non-preprocessor "
-                       "tokens in ESSL")
-            return
+            if self.webgl_version == 1 and self.version == 100:
+                self.warning(dtok, "extension directive should occur before any "
+                             "non-preprocessor tokens")
+            else:
+                self.error(dtok, "extension directive must occur before any "
+                           "non-preprocessor tokens in ESSL")
+                return
         if name == "all":
             if behaviour in ("require", "enable"):
                 self.error(rest[2], f"extension 'all' cannot have '{behaviour}' behavior")
@@ -757,11 +763,13 @@ class _Preprocessor:
 
 
 def preprocess(source: str, stage: str, diag, extensions_supported=frozenset(),
-               max_token_length=MAX_TOKEN_LENGTH) -> PreprocessResult:
+               max_token_length=MAX_TOKEN_LENGTH, webgl_version=2) -> PreprocessResult:
     """Preprocess and tokenize one shader.  stage: "vertex" | "fragment";
     extensions_supported: GLSL extension names (e.g. "GL_OES_standard_derivatives")
     that #extension may enable; each is also predefined as a macro of value 1;
-    max_token_length: the WebGL context's limit (lexer.MAX_TOKEN_LENGTH*)."""
+    max_token_length: the WebGL context's limit (lexer.MAX_TOKEN_LENGTH*);
+    webgl_version: the context's (1 or 2), for the rules ANGLE applies per version."""
     if stage not in ("vertex", "fragment"):
         raise ValueError(f"stage must be 'vertex' or 'fragment', not {stage!r}")
-    return _Preprocessor(source, stage, diag, extensions_supported, max_token_length).run()
+    return _Preprocessor(source, stage, diag, extensions_supported, max_token_length,
+                         webgl_version).run()

@@ -1,7 +1,9 @@
 """WebGLRenderingContext and WebGL2RenderingContext: the classes a canvas hands out.
 
 Each class is assembled from the per-area mixins (state.py, buffers.py, vertex.py,
-programs.py, uniforms.py, draw.py, framebuffer.py).  A "webgl" context has only the
+programs.py, uniforms.py, draw.py, framebuffer.py, framebuffer_objects.py,
+renderbuffers.py, readback.py, blit.py).  ReadbackMixin comes before FramebufferMixin:
+its readPixels replaces framebuffer.py's older one.  A "webgl" context has only the
 WebGL 1.0 API: the WebGL 2 methods and constants are not attributes of it, and WebGL 2
 parameters are INVALID_ENUM in getParameter.  Every WebGL 2 enum is a class attribute
 of WebGL2RenderingContext (the WebGL 1 enums of WebGLRenderingContext).
@@ -22,8 +24,14 @@ from .._core import lib
 from . import args
 from .buffers import Buffer2Mixin, BufferMixin, indexed_bindings
 from .draw import Draw2Mixin, DrawMixin
-from .framebuffer import DefaultFramebuffer, FramebufferMixin
+from .extensions import GATED_PARAMETERS, ExtensionMixin
+from .blit import BlitMixin
+from .framebuffer import DefaultFramebuffer, Framebuffer2Mixin, FramebufferMixin
+from .framebuffer_objects import FramebufferObject2Mixin, FramebufferObjectMixin, \
+    framebuffer_params
 from .programs import Program2Mixin, ProgramMixin
+from .readback import ReadbackMixin
+from .renderbuffers import Renderbuffer2Mixin, RenderbufferMixin
 from .state import MAX_VIEWPORT_DIM, GLState, StateMixin
 from .textures import Texture2Mixin, TextureMixin
 from .uniforms import Uniform2Mixin, UniformMixin
@@ -138,10 +146,6 @@ def _params_1():
         GL.ACTIVE_TEXTURE: lambda c: s(c).active_texture,
         GL.ALIASED_LINE_WIDTH_RANGE: lambda c: _f32(*ALIASED_LINE_WIDTH_RANGE),
         GL.ALIASED_POINT_SIZE_RANGE: lambda c: _f32(*ALIASED_POINT_SIZE_RANGE),
-        GL.RED_BITS: lambda c: 8, GL.GREEN_BITS: lambda c: 8, GL.BLUE_BITS: lambda c: 8,
-        GL.ALPHA_BITS: lambda c: 8 if c._fb.has_alpha else 0,
-        GL.DEPTH_BITS: lambda c: 24 if c._fb.has_depth else 0,
-        GL.STENCIL_BITS: lambda c: c._draw_stencil_bits(),
         GL.ARRAY_BUFFER_BINDING: lambda c: c._buffer_bindings.get(GL.ARRAY_BUFFER),
         GL.ELEMENT_ARRAY_BUFFER_BINDING: lambda c: c._vao.element_buffer,
         GL.BLEND_COLOR: lambda c: _f32(*s(c).blend_color),
@@ -160,18 +164,14 @@ def _params_1():
         GL.DEPTH_FUNC: lambda c: s(c).depth_func,
         GL.DEPTH_RANGE: lambda c: _f32(*s(c).depth_range),
         GL.DEPTH_WRITEMASK: lambda c: s(c).depth_mask,
-        GL.FRAMEBUFFER_BINDING: lambda c: None,
-        GL.RENDERBUFFER_BINDING: lambda c: None,
         GL.FRONT_FACE: lambda c: s(c).front_face,
         GL.GENERATE_MIPMAP_HINT: lambda c: s(c).hints[GL.GENERATE_MIPMAP_HINT],
-        GL.IMPLEMENTATION_COLOR_READ_FORMAT: lambda c: GL.RGBA,
-        GL.IMPLEMENTATION_COLOR_READ_TYPE: lambda c: GL.UNSIGNED_BYTE,
+        GL.IMPLEMENTATION_COLOR_READ_FORMAT: lambda c: c._implementation_read_format(),
+        GL.IMPLEMENTATION_COLOR_READ_TYPE: lambda c: c._implementation_read_type(),
         GL.LINE_WIDTH: lambda c: s(c).line_width,
         GL.MAX_VIEWPORT_DIMS: lambda c: _i32(MAX_VIEWPORT_DIM, MAX_VIEWPORT_DIM),
         GL.POLYGON_OFFSET_FACTOR: lambda c: s(c).polygon_offset[0],
         GL.POLYGON_OFFSET_UNITS: lambda c: s(c).polygon_offset[1],
-        GL.SAMPLE_BUFFERS: lambda c: 1 if c._fb.samples > 1 else 0,
-        GL.SAMPLES: lambda c: c._fb.samples if c._fb.samples > 1 else 0,
         GL.SAMPLE_COVERAGE_VALUE: lambda c: s(c).sample_coverage[0],
         GL.SAMPLE_COVERAGE_INVERT: lambda c: s(c).sample_coverage[1],
         GL.SCISSOR_BOX: lambda c: _i32(*s(c).scissor),
@@ -180,7 +180,7 @@ def _params_1():
         GL.TEXTURE_BINDING_2D: lambda c: c._texture_binding(GL.TEXTURE_BINDING_2D),
         GL.TEXTURE_BINDING_CUBE_MAP:
             lambda c: c._texture_binding(GL.TEXTURE_BINDING_CUBE_MAP),
-        0x84FF: lambda c: c._max_anisotropy(),     # MAX_TEXTURE_MAX_ANISOTROPY_EXT
+        **GATED_PARAMETERS,
         GL.VENDOR: lambda c: "pygl",
         GL.RENDERER: lambda c: "pygl software renderer",
         GL.VERSION: lambda c: f"WebGL {'2.0' if c._webgl2 else '1.0'} (pygl {__version__})",
@@ -203,6 +203,7 @@ def _params_1():
         p[pname] = (lambda n: lambda c: s(c).pixel_store[n])(pname)
     for pname, value in LIMITS_1.items():
         p[pname] = (lambda v: lambda c: v)(value)
+    p.update(framebuffer_params(False))
     return p
 
 
@@ -218,9 +219,6 @@ def _params_2():
         GL.TRANSFORM_FEEDBACK_BUFFER_BINDING: binding(GL.TRANSFORM_FEEDBACK_BUFFER),
         GL.UNIFORM_BUFFER_BINDING: binding(GL.UNIFORM_BUFFER),
         GL.VERTEX_ARRAY_BINDING: lambda c: c._vao_object,
-        GL.READ_FRAMEBUFFER_BINDING: lambda c: None,
-        GL.READ_BUFFER: lambda c: GL.BACK,
-        GL.DRAW_BUFFER0: lambda c: GL.BACK,
         GL.FRAGMENT_SHADER_DERIVATIVE_HINT:
             lambda c: s(c).hints[GL.FRAGMENT_SHADER_DERIVATIVE_HINT],
         GL.RASTERIZER_DISCARD: lambda c: s(c).caps[GL.RASTERIZER_DISCARD],
@@ -233,19 +231,19 @@ def _params_2():
         GL.TRANSFORM_FEEDBACK_PAUSED: lambda c: False,
         GL.MAX_TEXTURE_LOD_BIAS: lambda c: MAX_TEXTURE_LOD_BIAS,
     })
-    for i in range(1, 16):
-        p[GL.DRAW_BUFFER0 + i] = lambda c: GL.NONE
     for pname in (GL.PACK_ROW_LENGTH, GL.PACK_SKIP_PIXELS, GL.PACK_SKIP_ROWS,
                   GL.UNPACK_ROW_LENGTH, GL.UNPACK_IMAGE_HEIGHT, GL.UNPACK_SKIP_PIXELS,
                   GL.UNPACK_SKIP_ROWS, GL.UNPACK_SKIP_IMAGES):
         p[pname] = (lambda n: lambda c: s(c).pixel_store[n])(pname)
     for pname, value in LIMITS_2.items():
         p[pname] = (lambda v: lambda c: v)(value)
+    p.update(framebuffer_params(True))
     return p
 
 
 class _ContextBase(StateMixin, BufferMixin, VertexMixin, ProgramMixin, UniformMixin,
-                   DrawMixin, FramebufferMixin, TextureMixin):
+                   DrawMixin, ReadbackMixin, FramebufferMixin, FramebufferObjectMixin,
+                   RenderbufferMixin, TextureMixin, ExtensionMixin):
     _webgl2 = False
     _limits = LIMITS_1
     _params = None
@@ -268,6 +266,9 @@ class _ContextBase(StateMixin, BufferMixin, VertexMixin, ProgramMixin, UniformMi
         self._current_exec = None
         self._last_stats = None
         self._init_textures()
+        self._init_framebuffers()
+        self._init_renderbuffers()
+        self._init_extensions()
 
     def __repr__(self):
         return f"<{type(self).__name__} {self._fb.width}x{self._fb.height}>"
@@ -290,13 +291,6 @@ class _ContextBase(StateMixin, BufferMixin, VertexMixin, ProgramMixin, UniformMi
 
     def isContextLost(self):
         return False
-
-    def getSupportedExtensions(self):
-        return sorted(self._texture_extensions())
-
-    def getExtension(self, name):
-        args.string(name, "getExtension")
-        return self._get_texture_extension(name)
 
     def finish(self):
         """Draws complete before their call returns: nothing is pending."""
@@ -366,7 +360,8 @@ class WebGLRenderingContext(_ContextBase):
 
 
 class WebGL2RenderingContext(Buffer2Mixin, Vertex2Mixin, Uniform2Mixin, Draw2Mixin,
-                             Texture2Mixin, Program2Mixin, _ContextBase):
+                             Texture2Mixin, Program2Mixin, Framebuffer2Mixin, BlitMixin,
+                             FramebufferObject2Mixin, Renderbuffer2Mixin, _ContextBase):
     """The WebGL 2.0 API (canvas.getContext("webgl2"))."""
     _webgl2 = True
     _limits = LIMITS_2

@@ -21,6 +21,8 @@ from .. import constants as GL
 from .._core import ffi, lib
 from . import args
 from .buffers import bound_range
+from .depth_attachments import sync_depth_texels
+from .renderbuffers import component_class
 
 MODES = frozenset((GL.POINTS, GL.LINES, GL.LINE_LOOP, GL.LINE_STRIP, GL.TRIANGLES,
                    GL.TRIANGLE_STRIP, GL.TRIANGLE_FAN))
@@ -84,8 +86,9 @@ def _draw_cache(ex):
     # framebuffer has one, BACK = draw buffer 0).
     outputs = {o.location: o for o in L.outputs}
     c.output0 = outputs.get(0)
-    for i in range(lib.PGL_MAX_DRAW_BUFFERS):
-        o = c.output0 if L.frag_color_broadcast else outputs.get(i)
+    c.outputs = [c.output0 if L.frag_color_broadcast else outputs.get(i)
+                 for i in range(lib.PGL_MAX_DRAW_BUFFERS)]
+    for i, o in enumerate(c.outputs):
         t.color_regs[i] = o.regs_first if o is not None else -1
     ex.draw_cache = c
     return c
@@ -128,7 +131,8 @@ class DrawMixin:
         ex = self._current_exec
         if ex is None:
             return self._error(GL.INVALID_OPERATION)
-        if not self._framebuffer_complete():
+        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
+        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
             return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
         if not self._stencil_faces_consistent():
             return self._error(GL.INVALID_OPERATION)
@@ -146,11 +150,59 @@ class DrawMixin:
             # WebGL 2.0 §5 "Active Uniform Block Backing": an active block needs a
             # buffer at its binding whose range holds UNIFORM_BLOCK_DATA_SIZE bytes
             return self._error(GL.INVALID_OPERATION)
-        out0 = cache.output0
-        if out0 is not None and out0.base_type != "float":
-            # WebGL 2.0 (draw buffers): an integer output into a normalized buffer.
+        if not self._outputs_match(cache, fb):
+            return self._error(GL.INVALID_OPERATION)
+        if self._feedback_loop(ex, fb):
             return self._error(GL.INVALID_OPERATION)
         return ex
+
+    def _outputs_match(self, cache, fb):
+        """WebGL 2.0 §5.4 (Draw Buffers): each draw buffer that has an image takes a
+        fragment output of its component type (float for normalized and float
+        formats, int, uint); a draw buffer of a framebuffer object with an image but
+        no output is an error too, unless the color mask is all false (and, as the
+        conformance suite's draw-buffers.html has it, unless RASTERIZER_DISCARD is
+        on: nothing reaches the buffers)."""
+        masked = not any(self._state.color_mask) or \
+            self._state.caps.get(GL.RASTERIZER_DISCARD, False)
+        for i, o in enumerate(cache.outputs):
+            fmt = fb.draw_format(i)
+            if fmt is None:
+                continue
+            if o is None:
+                if self._webgl2 and not fb.is_default and not masked:
+                    return False
+            elif o.base_type != component_class(fmt):
+                return False
+        return True
+
+    def _feedback_loop(self, ex, fb):
+        """Feedback loops (WebGL 1.0 §6.26, ES 3.0 §4.4.3): a texture image attached
+        to the draw framebuffer that the program can sample -- bound to a unit one of
+        its samplers uses, at a level a lookup reads: base..max with a mipmapping
+        minification filter, the base level otherwise (ES 3.0 §3.8.10) -- makes the
+        draw INVALID_OPERATION, whether or not the draw would write it."""
+        if fb.is_default:
+            return False
+        attached = [a for a in fb._attachments.values() if a.is_texture]
+        for unit, tex in self._sampled_textures(ex) if attached else ():
+            sampler = self._sampler_units[unit]
+            params = tex._params if sampler is None else sampler._params
+            base, top = self._level_range(tex)
+            if params[GL.TEXTURE_MIN_FILTER] in (GL.NEAREST, GL.LINEAR):
+                top = base
+            if any(a.obj is tex and base <= a.level <= top for a in attached):
+                return True
+        return False
+
+    def _sampled_textures(self, ex):
+        """[(unit, texture)] the program's samplers read."""
+        out = []
+        for _, unit, (target, _, _) in self._sampler_bindings(ex):
+            tex = self._tex_units[unit].get(target) if unit < len(self._tex_units) else None
+            if tex is not None:
+                out.append((unit, tex))
+        return out
 
     def _fill_uniform_blocks(self, ex):
         """Copies what the program's uniform blocks read into its uniform words: each
@@ -226,8 +278,9 @@ class DrawMixin:
         offset, instances = args.int64(offset), args.int32(instances)
         if mode not in MODES:
             return self._error(GL.INVALID_ENUM)
-        # UNSIGNED_INT indices need OES_element_index_uint in WebGL 1 (not exposed).
-        if type not in INDEX_TYPES or (type == GL.UNSIGNED_INT and not self._webgl2):
+        # UNSIGNED_INT indices need OES_element_index_uint in WebGL 1 (core in WebGL 2).
+        if type not in INDEX_TYPES or (type == GL.UNSIGNED_INT and
+                                       not self._extension_enabled("OES_element_index_uint")):
             return self._error(GL.INVALID_ENUM)
         if count < 0 or offset < 0 or instances < 0:
             return self._error(GL.INVALID_VALUE)
@@ -273,6 +326,9 @@ class DrawMixin:
         d[0] = cache.template[0]
         keep = []        # cffi views that must outlive pgl_draw_run
         self._fill_attribs(d, cache, keep)
+        if self._depth_images:
+            for _, tex in self._sampled_textures(ex):
+                sync_depth_texels(self, tex)    # depth rendered into a sampled texture
         self._fill_textures(d, ex, keep)
         d.mode, d.first, d.count, d.instance_count = mode, first, count, instances
         d.index_size = index_size
@@ -280,16 +336,15 @@ class DrawMixin:
             p = ffi.from_buffer("uint8_t[]", indices)
             keep.append(p)
             d.indices, d.indices_size = p, indices.size
-        self._fill_state(d)
-        fb = self._fb
-        if cache.output0 is not None:
-            fb.fill_surface(d.color[0], "color")
-        fb.fill_surface(d.depth, "depth")
-        fb.fill_surface(d.stencil, "stencil")
+        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
+        self._fill_surfaces(d, cache, fb)
+        self._fill_state(d, fb)
         d.loop_budget = LOOP_BUDGET
         status = lib.pgl_draw_run(d)
         del keep
         self._last_stats = ffi.new("pgl_stats *", d.stats)
+        fb.written(color=True, depth=bool(d.depth_test and d.depth_mask),
+                   stencil=bool(d.stencil_test))
         if status == lib.PGL_ERR_LOOP_BUDGET:
             self._lose_context()
         elif status == lib.PGL_ERR_OUT_OF_MEMORY:
@@ -312,9 +367,27 @@ class DrawMixin:
             s.stride, s.offset, s.divisor = a.effective_stride(), a.offset, a.divisor
             s.data, s.data_size = data, a.buffer._data.size
 
-    def _fill_state(self, d):
+    def _fill_surfaces(self, d, cache, fb):
+        """Draw buffer i gets its image when an output writes it; a draw buffer no
+        output writes (allowed when the color mask is all false, or on the default
+        framebuffer) is left untouched."""
+        for i, o in enumerate(cache.outputs):
+            s = fb.draw_surface(i) if o is not None else None
+            if s is None:
+                d.color[i].format = lib.PGL_FMT_NONE
+            else:
+                s.fill(d.color[i])
+        for surface, field in ((fb.depth_surface(), d.depth), (fb.stencil_surface(),
+                                                                d.stencil)):
+            if surface is None:
+                field.format = lib.PGL_FMT_NONE
+            else:
+                surface.fill(field)
+
+    def _fill_state(self, d, fb):
         st = self._state
-        caps, fb = st.caps, self._fb
+        caps = st.caps
+        has_depth, has_stencil = fb.depth_bits() > 0, fb.stencil_bits() > 0
         d.viewport = st.viewport
         d.depth_range = st.depth_range
         d.cull_enable, d.cull_face, d.front_face = caps[GL.CULL_FACE], st.cull_face, \
@@ -325,9 +398,9 @@ class DrawMixin:
         d.scissor_enable, d.scissor = caps[GL.SCISSOR_TEST], st.scissor
         # ES 3.0 §4.1.5/§4.1.6: without a depth (stencil) buffer the test always passes
         # and nothing is written, i.e. the stage does not exist.
-        d.depth_test = caps[GL.DEPTH_TEST] and fb.has_depth
-        d.depth_func, d.depth_mask = st.depth_func, st.depth_mask and fb.has_depth
-        d.stencil_test = caps[GL.STENCIL_TEST] and fb.has_stencil
+        d.depth_test = caps[GL.DEPTH_TEST] and has_depth
+        d.depth_func, d.depth_mask = st.depth_func, st.depth_mask and has_depth
+        d.stencil_test = caps[GL.STENCIL_TEST] and has_stencil
         for i, f in enumerate(st.stencil):
             s = d.stencil_face[i]
             s.func, s.ref = f.func, min(max(f.ref, 0), 255)   # ES 3.0 §4.1.5: clamped
@@ -338,9 +411,13 @@ class DrawMixin:
         (d.blend_src_rgb, d.blend_dst_rgb,
          d.blend_src_alpha, d.blend_dst_alpha) = st.blend_func
         # ES 3.0 §4.1.7: the constant color is clamped for a fixed-point buffer.
-        d.blend_color = [args.clamp01(v) for v in st.blend_color]
+        # DEVIATION: one constant serves every draw buffer, so with a float buffer
+        # among them it is left unclamped for all.
+        fmts = [fb.draw_format(i) for i in range(lib.PGL_MAX_DRAW_BUFFERS)]
+        fixed = all(f.kind != "float" for f in fmts if f is not None)
+        d.blend_color = [args.clamp01(v) if fixed else v for v in st.blend_color]
         mask = [int(m) for m in st.color_mask]
-        if not fb.has_alpha:
+        if fb.is_default and not fb.has_alpha:
             mask[3] = 0              # keeps the alpha of an alpha:false buffer at 1
         d.color_mask = mask
         d.sample_coverage_enable = caps[GL.SAMPLE_COVERAGE]

@@ -1,18 +1,22 @@
-"""The default framebuffer (the canvas's drawing buffer), clear and readPixels
-(ES 3.0 §4.2.3, §4.3.2; WebGL 1.0 §2.2 and §5.14.12; WebGL 2.0 §3.7.10).
+"""The default framebuffer (the canvas's drawing buffer), clear and clearBuffer* on
+any framebuffer, and readPixels (ES 3.0 §4.2.3, §4.3.2; WebGL 1.0 §2.2 and §5.14.12;
+WebGL 2.0 §3.7.10, §5.10).
 
-Surfaces are numpy arrays the C core reads and writes in place, origin bottom-left:
-RGBA8 color, a D24 depth buffer (uint32 per sample) and an S8 stencil buffer (uint8 per
-sample), each only when the context attributes ask for it; antialias:true gives 4
-samples per pixel, resolved when pixels are read.  With alpha:false the color buffer
-keeps alpha at 255 (clears write 1, draws never write alpha), so reads and blending
-see alpha 1 as WebGL 1.0 §2.2 requires.
+The drawing buffer is made of surfaces (surfaces.py), origin bottom-left: an RGBA8
+color surface (RGB8 with alpha:false: the absent alpha stays 1, so reads and blending
+see alpha 1 as WebGL 1.0 §2.2 requires), a D24 depth surface and an S8 stencil surface,
+each only when the context attributes ask for it; antialias:true gives 4 samples per
+pixel, resolved when pixels are read.  It answers the same framebuffer interface as a
+WebGLFramebuffer (framebuffer_objects.py), so clears and draws take whichever is bound.
 """
 import numpy as np
 
 from .. import constants as GL
 from .._core import ffi, lib
 from . import args
+from . import surfaces as S
+from . import texture_formats as F
+from .renderbuffers import STENCIL_INDEX8_FORMAT, channel_bits, component_class
 
 MAX_DRAWING_BUFFER_DIM = 16384
 # The documented memory budget of a drawing buffer, in samples (2^28: 1 GiB of color
@@ -21,14 +25,28 @@ MAX_DRAWING_BUFFER_DIM = 16384
 # report what was allocated.
 MAX_DRAWING_BUFFER_SAMPLES = 1 << 28
 DEPTH_ONE = (1 << 24) - 1
+MAX_DRAW_BUFFERS = 8
 
 
 class DefaultFramebuffer:
+    is_default = True
+
     def __init__(self, width, height, attrs):
         self.samples = 4 if attrs["antialias"] else 1
+        self.version = 0             # writes so far (see written)
         self.has_alpha = attrs["alpha"]
         self.has_depth = attrs["depth"]
         self.has_stencil = attrs["stencil"]
+        self.color_format = F.TABLE_2[GL.RGBA8 if self.has_alpha else GL.RGB8][0]
+        # depth and stencil together are one DEPTH24_STENCIL8 image (what the queries of
+        # either attachment describe), as the reference's drawing buffer allocates it
+        ds = F.TABLE_2[GL.DEPTH24_STENCIL8][0] if self.has_depth and self.has_stencil \
+            else None
+        self.depth_format = ds or (F.TABLE_2[GL.DEPTH_COMPONENT24][0] if self.has_depth
+                                   else None)
+        self.stencil_format = ds or (STENCIL_INDEX8_FORMAT if self.has_stencil else None)
+        self._draw_buffers = [GL.BACK] + [GL.NONE] * (MAX_DRAW_BUFFERS - 1)
+        self._read_buffer = GL.BACK
         self.resize(width, height)
 
     def resize(self, width, height):
@@ -40,187 +58,209 @@ class DefaultFramebuffer:
             scale = (MAX_DRAWING_BUFFER_SAMPLES / (w * h * self.samples)) ** 0.5
             w, h = max(int(w * scale), 1), max(int(h * scale), 1)
         self.width, self.height = w, h
-        n = w * h * self.samples
-        self.color = np.zeros(n * 4, dtype=np.uint8)
-        if not self.has_alpha:
-            self.color[3::4] = 255
-        self.depth = np.full(n, DEPTH_ONE, dtype=np.uint32) if self.has_depth else None
-        self.stencil = np.zeros(n, dtype=np.uint8) if self.has_stencil else None
-        # cffi views of the arrays, made once per allocation and kept alive with them
-        self._ptrs = {name: ffi.from_buffer("uint8_t[]", a) for name, a in
-                      (("color", self.color), ("depth", self.depth),
-                       ("stencil", self.stencil)) if a is not None}
+        n = self.samples
+        self._color = S.color_surface(self.color_format, w, h, n)
+        self._depth = S.depth_surface(24, w, h, n) if self.has_depth else None
+        self._stencil = S.stencil_surface(w, h, n) if self.has_stencil else None
+        self.version += 1
+
+    # the arrays themselves (bottom row first, samples of a pixel adjacent)
+    color = property(lambda self: self._color.data)
+    depth = property(lambda self: None if self._depth is None else self._depth.data)
+    stencil = property(lambda self: None if self._stencil is None else self._stencil.data)
 
     def empty(self):
         return self.width == 0 or self.height == 0
 
-    def fill_surface(self, s, which):
-        """Fills a pgl_surface (a cdata struct field) with one of the surfaces, or
-        leaves it PGL_FMT_NONE when the buffer does not exist."""
-        ptr = self._ptrs.get(which)
-        if ptr is None:
-            s.format = lib.PGL_FMT_NONE
-            return
-        s.data = ptr
-        s.width, s.height, s.samples = self.width, self.height, self.samples
-        s.format = {"color": lib.PGL_FMT_RGBA8, "depth": lib.PGL_FMT_D24,
-                    "stencil": lib.PGL_FMT_S8}[which]
+    # ------------------------------------------- the framebuffer interface --
+    def status(self):
+        return GL.FRAMEBUFFER_COMPLETE
 
-    def read_rgba8(self, x, y, w, h, out, row_bytes):
-        """Resolved RGBA8 of a rectangle inside the surface into the cdata pointer out,
-        bottom row first."""
-        s = ffi.new("pgl_surface *")
-        self.fill_surface(s, "color")
-        lib.pgl_resolve(s, x, y, w, h, out, row_bytes)
+    def read_surface(self):
+        return self._color if self._read_buffer == GL.BACK else None
+
+    def read_format(self):
+        return self.color_format if self._read_buffer == GL.BACK else None
+
+    def draw_surface(self, i):
+        return self._color if i < MAX_DRAW_BUFFERS and self._draw_buffers[i] == GL.BACK \
+            else None
+
+    def draw_format(self, i):
+        return self.color_format if self.draw_surface(i) is not None else None
+
+    def depth_surface(self):
+        return self._depth
+
+    def stencil_surface(self):
+        return self._stencil
+
+    def depth_bits(self):
+        return 24 if self.has_depth else 0
+
+    def stencil_bits(self):
+        return 8 if self.has_stencil else 0
+
+    def color_bits(self):
+        return channel_bits(self.color_format)[:4]
+
+    def written(self, color=True, depth=False, stencil=False):
+        """Counts writes: the canvas presents (and with preserveDrawingBuffer:false
+        clears) only a buffer drawn into since it was last presented."""
+        self.version += 1
 
     def to_numpy(self):
         """H x W x 4 uint8, top row first (the resolved drawing buffer)."""
-        out = np.zeros((self.height, self.width, 4), dtype=np.uint8)
-        if not self.empty():
-            self.read_rgba8(0, 0, self.width, self.height,
-                            ffi.from_buffer("uint8_t[]", out), self.width * 4)
+        if self.empty():
+            return np.zeros((self.height, self.width, 4), dtype=np.uint8)
+        out = self._color.resolve(0, 0, self.width, self.height)
         if not self.has_alpha:
             out[..., 3] = 255
         return out[::-1].copy()
 
 
-def pack_layout(store, width, height, webgl2):
-    """(first byte, row stride, bytes needed) of a width x height RGBA8 readback under
-    the pack parameters (ES 3.0 §4.3.2, table 4.9), or None when WebGL 2.0 §5.36 makes
-    it INVALID_OPERATION (PACK_SKIP_PIXELS + width > a nonzero PACK_ROW_LENGTH)."""
-    row_length = store.get(GL.PACK_ROW_LENGTH, 0) if webgl2 else 0
-    skip_px = store.get(GL.PACK_SKIP_PIXELS, 0) if webgl2 else 0
-    skip_rows = store.get(GL.PACK_SKIP_ROWS, 0) if webgl2 else 0
-    if row_length and skip_px + width > row_length:
-        return None
-    align = store[GL.PACK_ALIGNMENT]
-    stride = -(-(row_length or width) * 4 // align) * align
-    first = skip_rows * stride + skip_px * 4
-    if width == 0 or height == 0:
-        return first, stride, 0
-    return first, stride, first + (height - 1) * stride + width * 4
-
-
 class FramebufferMixin:
-    """clear and readPixels on the default framebuffer."""
+    """clear on the bound draw framebuffer (readback.py reads it)."""
 
-    def _framebuffer_complete(self):
-        """The bound draw/read framebuffer is complete: always for the default one
-        (INVALID_FRAMEBUFFER_OPERATION comes with framebuffer objects)."""
-        return True
+    def _framebuffer_complete(self, target=GL.READ_FRAMEBUFFER):
+        """The framebuffer bound to target is complete.  The default target is the read
+        binding: the callers that pass none are the readers (readPixels,
+        copyTexImage); draws and clears pass DRAW_FRAMEBUFFER."""
+        return self._framebuffer(target).status() == GL.FRAMEBUFFER_COMPLETE
 
     def _draw_stencil_bits(self):
-        return 8 if self._fb.has_stencil else 0
+        return self._framebuffer(GL.DRAW_FRAMEBUFFER).stencil_bits()
 
     def clear(self, mask):
         mask = args.uint32(mask)
         if mask & ~(GL.COLOR_BUFFER_BIT | GL.DEPTH_BUFFER_BIT | GL.STENCIL_BUFFER_BIT):
             return self._error(GL.INVALID_VALUE)
-        if not self._framebuffer_complete():
+        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
+        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
             return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
-        st, fb = self._state, self._fb
+        color = []
+        if mask & GL.COLOR_BUFFER_BIT:
+            color = [i for i in range(MAX_DRAW_BUFFERS) if fb.draw_format(i) is not None]
+            # WebGL 2.0 §5.10 (Invalid Clears): no clear() of an integer buffer
+            if any(component_class(fb.draw_format(i)) != "float" for i in color):
+                return self._error(GL.INVALID_OPERATION)
+        st = self._state
         # ES 3.0 §4.2.3 / §2.17: RASTERIZER_DISCARD discards clears too.
         if fb.empty() or st.caps.get(GL.RASTERIZER_DISCARD):
             return
-        c = ffi.new("pgl_clear_args *")
-        for i in range(8):
-            c.color[i].format = lib.PGL_FMT_NONE
-        if mask & GL.COLOR_BUFFER_BIT:
-            fb.fill_surface(c.color[0], "color")
-            c.color_mask = [int(m) for m in st.color_mask]
-            c.color_value = [args.clamp01(v) for v in st.clear_color]
-            if not fb.has_alpha:     # the alpha channel of an alpha:false buffer is 1
-                c.color_mask[3], c.color_value[3] = 1, 1.0
-        c.depth.format = c.stencil.format = lib.PGL_FMT_NONE
-        if mask & GL.DEPTH_BUFFER_BIT and st.depth_mask:
-            fb.fill_surface(c.depth, "depth")
-            c.depth_value = st.clear_depth
-        if mask & GL.STENCIL_BUFFER_BIT:
-            fb.fill_surface(c.stencil, "stencil")
-            c.stencil_value = st.clear_stencil
-            c.stencil_write_mask = st.stencil[0].write_mask   # ES 3.0 §4.2.3: front mask
-        c.scissor_enable = int(st.caps[GL.SCISSOR_TEST])
-        c.scissor = st.scissor
-        lib.pgl_clear(c)
+        depth = st.clear_depth if mask & GL.DEPTH_BUFFER_BIT else None
+        stencil = st.clear_stencil if mask & GL.STENCIL_BUFFER_BIT else None
+        self._clear_fb(fb, color, "f", st.clear_color, depth, stencil)
 
-    def readPixels(self, x, y, width, height, format, type, pixels, dstOffset=0):
-        x, y = args.int32(x), args.int32(y)
-        width, height = args.int32(width), args.int32(height)
-        format, type = args.uint32(format), args.uint32(type)
-        into_pack_buffer = self._webgl2 and isinstance(pixels, (int, np.integer)) and \
-            not isinstance(pixels, bool)
-        if not into_pack_buffer and pixels is not None and \
-                not args.is_buffer_source(pixels):
-            raise TypeError("readPixels: pixels must be an ArrayBufferView or None")
-        if width < 0 or height < 0:
+    def _clear_fb(self, fb, draw_buffers, kind, value, depth, stencil):
+        """Clears the draw buffers (value of clear type kind: "f", "i", "u"), the depth
+        buffer to depth and the stencil buffer to stencil (None: not cleared), with the
+        masks and scissor of ES 3.0 §4.2.3; then tells fb what was written."""
+        st = self._state
+        depth = depth if st.depth_mask and fb.depth_surface() is not None else None
+        stencil = stencil if fb.stencil_surface() is not None else None
+        calls = [(fb.draw_surface(i), fb.draw_format(i)) for i in draw_buffers] or \
+            [(None, None)]
+        for n, (surface, fmt) in enumerate(calls):
+            c = ffi.new("pgl_clear_args *")
+            for k in range(lib.PGL_MAX_DRAW_BUFFERS):
+                c.color[k].format = lib.PGL_FMT_NONE
+            c.depth.format = c.stencil.format = lib.PGL_FMT_NONE
+            c.scissor_enable = int(st.caps[GL.SCISSOR_TEST])
+            c.scissor = st.scissor
+            if surface is not None:
+                surface.fill(c.color[0])
+                # a channel the format lacks keeps its table 3.24 value
+                c.color_mask = [int(m and not surface.absent >> k & 1)
+                                for k, m in enumerate(st.color_mask)]
+                if kind == "f":
+                    c.color_value = [args.clamp01(v) if _fixed_point(fmt) else v
+                                     for v in value]
+                else:
+                    c.color_bits = [int(v) & 0xFFFFFFFF for v in value]
+            if n == 0 and depth is not None:
+                fb.depth_surface().fill(c.depth)
+                c.depth_value = args.clamp01(depth)
+            if n == 0 and stencil is not None:
+                fb.stencil_surface().fill(c.stencil)
+                c.stencil_value = stencil
+                c.stencil_write_mask = st.stencil[0].write_mask   # ES 3.0 §4.2.3: front
+            lib.pgl_clear(c)
+        fb.written(color=bool(draw_buffers), depth=depth is not None,
+                   stencil=stencil is not None)
+
+
+def _fixed_point(fmt):
+    """A normalized fixed-point format, whose clear color is clamped to [0, 1] (ES 3.0
+    §4.2.3); float formats take it as given."""
+    return fmt.kind in ("unorm", "srgb")
+
+
+# ES 3.0 §4.2.3: the buffers each ClearBuffer{f,i,ui}v accepts, and the component
+# class of the color buffer it may clear (WebGL 2.0 §5.10)
+_CLEAR_BUFFERS = {"f": (GL.COLOR, GL.DEPTH), "i": (GL.COLOR, GL.STENCIL), "u": (GL.COLOR,)}
+_CLEAR_CLASS = {"f": "float", "i": "int", "u": "uint"}
+
+
+class Framebuffer2Mixin:
+    """WebGL 2 only: clearBuffer*."""
+
+    def clearBufferfv(self, buffer, drawbuffer, values, srcOffset=0):
+        self._clear_buffer("f", buffer, drawbuffer, values, srcOffset)
+
+    def clearBufferiv(self, buffer, drawbuffer, values, srcOffset=0):
+        self._clear_buffer("i", buffer, drawbuffer, values, srcOffset)
+
+    def clearBufferuiv(self, buffer, drawbuffer, values, srcOffset=0):
+        self._clear_buffer("u", buffer, drawbuffer, values, srcOffset)
+
+    def _clear_buffer(self, kind, buffer, drawbuffer, values, src_offset):
+        """ES 3.0 §4.2.3 ClearBuffer{if ui}v with the type rule of
+        WebGL 2.0 §5.10 (Invalid Clears)."""
+        buffer, drawbuffer = args.uint32(buffer), args.int32(drawbuffer)
+        src_offset = args.uint32(src_offset)
+        v = args.number_list(values, "clearBuffer")
+        if buffer not in _CLEAR_BUFFERS[kind]:
+            return self._error(GL.INVALID_ENUM)
+        if buffer == GL.COLOR:
+            if not 0 <= drawbuffer < MAX_DRAW_BUFFERS:
+                return self._error(GL.INVALID_VALUE)
+        elif drawbuffer != 0:
             return self._error(GL.INVALID_VALUE)
-        err = self._read_format_error(format, type)
-        if err:
-            return self._error(err)
-        if into_pack_buffer:
-            return self._read_into_pack_buffer(x, y, width, height, args.int64(pixels))
-        if pixels is None:
+        need = 4 if buffer == GL.COLOR else 1
+        if v.size < need or src_offset > v.size - need:
             return self._error(GL.INVALID_VALUE)
-        if self._webgl2 and self._buffer_bindings.get(GL.PIXEL_PACK_BUFFER) is not None:
-            return self._error(GL.INVALID_OPERATION)    # WebGL 2.0 §3.7.10
-        if args.dtype_of(pixels) != np.uint8:            # the view type must match type
-            return self._error(GL.INVALID_OPERATION)
-        if not self._framebuffer_complete():
+        v = v[src_offset:src_offset + need]
+        v = {"f": lambda a: a.astype(np.float32), "i": args.js_to_int32,
+             "u": args.js_to_uint32}[kind](v)
+        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
+        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
             return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
-        view, _ = args.view_bytes(pixels, "readPixels", writable=True)
-        offset = args.uint32(dstOffset) if self._webgl2 else 0
-        if offset > view.size:
-            return self._error(GL.INVALID_VALUE)
-        layout = pack_layout(self._state.pixel_store, width, height, self._webgl2)
-        if layout is None or layout[2] > view.size - offset:
-            return self._error(GL.INVALID_OPERATION)
-        self._read_into(view, offset + layout[0], layout[1], x, y, width, height)
-
-    def _read_into_pack_buffer(self, x, y, width, height, offset):
-        """WebGL 2 readPixels(..., offset) into the PIXEL_PACK_BUFFER."""
-        buffer = self._buffer_bindings.get(GL.PIXEL_PACK_BUFFER)
-        if buffer is None:
-            return self._error(GL.INVALID_OPERATION)
-        if offset < 0:
-            return self._error(GL.INVALID_VALUE)
-        if not self._framebuffer_complete():
-            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
-        layout = pack_layout(self._state.pixel_store, width, height, True)
-        if layout is None or offset + layout[2] > buffer._data.size:
-            return self._error(GL.INVALID_OPERATION)
-        self._read_into(buffer._data, offset + layout[0], layout[1], x, y, width, height)
-        buffer._max_index_cache.clear()
-
-    def _read_format_error(self, format, type):
-        """0, or the error of a format/type pair for the RGBA8 default framebuffer:
-        RGBA/UNSIGNED_BYTE and the IMPLEMENTATION_COLOR_READ pair (the same) only."""
-        if self._webgl2:
-            formats = (GL.RED, GL.RG, GL.RGB, GL.RGBA, GL.RED_INTEGER, GL.RG_INTEGER,
-                       GL.RGB_INTEGER, GL.RGBA_INTEGER, GL.ALPHA, GL.LUMINANCE,
-                       GL.LUMINANCE_ALPHA)
-            types = (GL.UNSIGNED_BYTE, GL.BYTE, GL.UNSIGNED_SHORT, GL.SHORT,
-                     GL.UNSIGNED_INT, GL.INT, GL.HALF_FLOAT, GL.FLOAT,
-                     GL.UNSIGNED_SHORT_5_6_5, GL.UNSIGNED_SHORT_4_4_4_4,
-                     GL.UNSIGNED_SHORT_5_5_5_1, GL.UNSIGNED_INT_2_10_10_10_REV,
-                     GL.UNSIGNED_INT_10F_11F_11F_REV, GL.UNSIGNED_INT_5_9_9_9_REV)
-        else:
-            formats = (GL.ALPHA, GL.RGB, GL.RGBA)
-            types = (GL.UNSIGNED_BYTE, GL.UNSIGNED_SHORT_5_6_5, GL.UNSIGNED_SHORT_4_4_4_4,
-                     GL.UNSIGNED_SHORT_5_5_5_1, GL.FLOAT)
-        if format not in formats or type not in types:
-            return GL.INVALID_ENUM
-        if (format, type) != (GL.RGBA, GL.UNSIGNED_BYTE):
-            return GL.INVALID_OPERATION
-        return 0
-
-    def _read_into(self, view, first, stride, x, y, width, height):
-        """Copies the part of the rectangle inside the framebuffer; destination bytes
-        for pixels outside it stay untouched (WebGL 1.0 §5.14.12)."""
-        fb = self._fb
-        x0, y0 = max(x, 0), max(y, 0)
-        x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
-        if x0 >= x1 or y0 >= y1:
+        if buffer == GL.COLOR:
+            fmt = fb.draw_format(drawbuffer)
+            if fmt is None:
+                return                      # draw buffer NONE or nothing attached
+            if component_class(fmt) != _CLEAR_CLASS[kind]:
+                return self._error(GL.INVALID_OPERATION)
+        if fb.empty() or self._state.caps.get(GL.RASTERIZER_DISCARD):
             return
-        out = ffi.from_buffer("uint8_t[]", view)
-        start = first + (y0 - y) * stride + (x0 - x) * 4
-        fb.read_rgba8(x0, y0, x1 - x0, y1 - y0, out + start, stride)
+        if buffer == GL.COLOR:
+            self._clear_fb(fb, [drawbuffer], kind, [x.item() for x in v], None, None)
+        elif buffer == GL.DEPTH:
+            self._clear_fb(fb, [], kind, None, float(v[0]), None)
+        else:
+            self._clear_fb(fb, [], kind, None, None, int(v[0]))
+
+    def clearBufferfi(self, buffer, drawbuffer, depth, stencil):
+        buffer, drawbuffer = args.uint32(buffer), args.int32(drawbuffer)
+        depth, stencil = args.float32(depth), args.int32(stencil)
+        if buffer != GL.DEPTH_STENCIL:
+            return self._error(GL.INVALID_ENUM)
+        if drawbuffer != 0:
+            return self._error(GL.INVALID_VALUE)
+        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
+        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
+            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
+        if fb.empty() or self._state.caps.get(GL.RASTERIZER_DISCARD):
+            return
+        self._clear_fb(fb, [], "f", None, depth, stencil)

@@ -6,7 +6,8 @@ Lifetime (WebGL 1.0 §5.14, ES 3.0 §D.1): delete* marks an object deleted at on
 container it is attached to (a buffer in a VAO that is not bound, a shader attached to a
 program, a program in use) keeps its contents until the last reference goes.  Every
 object remembers its context: using it with another context is INVALID_OPERATION.
-Textures, framebuffers and renderbuffers (later issues) derive from WebGLObject too.
+Textures (textures.py), framebuffers (framebuffer_objects.py) and renderbuffers
+(renderbuffers.py) derive from WebGLObject too; they live with their calls.
 """
 import numpy as np
 

@@ -129,7 +129,8 @@ class ProgramMixin:
         from ..glsl import compile_shader
         from ..glsl.program import CompiledShader
         stage = _STAGES[shader._type]
-        result = compile_shader(shader._source, stage, 2 if self._webgl2 else 1)
+        result = compile_shader(shader._source, stage, 2 if self._webgl2 else 1,
+                                self._glsl_extensions())
         if result.ok and not self._webgl2 and result.version != 100:
             # A WebGL 1 context takes GLSL ES 1.00 only (WebGL 1.0 §6.1); the message
             # is the one ANGLE gives.

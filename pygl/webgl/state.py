@@ -75,9 +75,10 @@ class GLState:
         self.polygon_offset = [0.0, 0.0]                        # factor, units
         self.sample_coverage = [1.0, False]                     # value, invert
         self.stencil = [StencilFace(), StencilFace()]           # front, back
-        self.hints = {GL.GENERATE_MIPMAP_HINT: GL.DONT_CARE}
-        if webgl2:
-            self.hints[GL.FRAGMENT_SHADER_DERIVATIVE_HINT] = GL.DONT_CARE
+        # FRAGMENT_SHADER_DERIVATIVE_HINT: core in WebGL 2, OES_standard_derivatives'
+        # FRAGMENT_SHADER_DERIVATIVE_HINT_OES (same value) in WebGL 1 (hint() gates it)
+        self.hints = {GL.GENERATE_MIPMAP_HINT: GL.DONT_CARE,
+                      GL.FRAGMENT_SHADER_DERIVATIVE_HINT: GL.DONT_CARE}
         self.pixel_store = {GL.PACK_ALIGNMENT: 4, GL.UNPACK_ALIGNMENT: 4,
                             GL.UNPACK_FLIP_Y_WEBGL: False,
                             GL.UNPACK_PREMULTIPLY_ALPHA_WEBGL: False,
@@ -261,7 +262,9 @@ class StateMixin:
 
     def hint(self, target, mode):
         target, mode = args.uint32(target), args.uint32(mode)
-        if target not in self._state.hints or mode not in HINT_MODES:
+        if target not in self._state.hints or mode not in HINT_MODES or (
+                target == GL.FRAGMENT_SHADER_DERIVATIVE_HINT and
+                not self._extension_enabled("OES_standard_derivatives")):
             return self._error(GL.INVALID_ENUM)
         self._state.hints[target] = mode
 

@@ -123,3 +123,18 @@ def depth_to_float(surface_values, bits):
         return surface_values.view(np.float32)
     return (surface_values.astype(np.float64) / ((1 << bits) - 1)).astype(np.float32)
 
+
+
+def float_to_depth(depth, bits):
+    """Depth values in [0, 1] (float32, what a depth texture stores) -> depth surface
+    elements (uint32), the inverse of depth_to_float: round(d * (2^bits - 1)) for the
+    fixed-point formats (ES 3.0 §2.1.6.1 conversion), the float bits for 32F."""
+    d = np.clip(np.asarray(depth, dtype=np.float32), 0.0, 1.0)
+    if bits == 32:
+        return d.astype(np.float32).view(np.uint32).copy()
+    return np.floor(d.astype(np.float64) * ((1 << bits) - 1) + 0.5).astype(np.uint32)
+
+
+def surface_bytes(surfaces):
+    """Bytes of storage the given surfaces (None ignored) hold: the memory budgets."""
+    return sum(s.data.nbytes for s in surfaces if s is not None)

@@ -30,6 +30,8 @@ from .. import constants as GL
 from .._core import ffi, lib
 from . import args
 from . import texture_formats as F
+from .depth_attachments import sync_depth_texels
+from .extensions import MAX_ANISOTROPY, TEXTURE_MAX_ANISOTROPY_EXT
 from .objects import WebGLObject
 
 MAX_TEXTURE_BYTES = 1 << 30
@@ -67,21 +69,6 @@ SAMPLER_TYPES = {
     GL.UNSIGNED_INT_SAMPLER_3D: (GL.TEXTURE_3D, "uint", False),
     GL.UNSIGNED_INT_SAMPLER_2D_ARRAY: (GL.TEXTURE_2D_ARRAY, "uint", False),
 }
-
-TEXTURE_MAX_ANISOTROPY_EXT = 0x84FE
-MAX_TEXTURE_MAX_ANISOTROPY_EXT = 0x84FF
-MAX_ANISOTROPY = 16.0
-_ANISOTROPIC = {"TEXTURE_MAX_ANISOTROPY_EXT": TEXTURE_MAX_ANISOTROPY_EXT,
-                "MAX_TEXTURE_MAX_ANISOTROPY_EXT": MAX_TEXTURE_MAX_ANISOTROPY_EXT}
-# Extensions this module implements: name -> the constants of its object.
-TEXTURE_EXTENSIONS_1 = {"EXT_texture_filter_anisotropic": _ANISOTROPIC,
-                        "OES_texture_float": {}, "OES_texture_float_linear": {},
-                        "OES_texture_half_float": {"HALF_FLOAT_OES": F.HALF_FLOAT_OES},
-                        "OES_texture_half_float_linear": {},
-                        "WEBGL_depth_texture": {"UNSIGNED_INT_24_8_WEBGL":
-                                                F.UNSIGNED_INT_24_8_WEBGL}}
-TEXTURE_EXTENSIONS_2 = {"EXT_texture_filter_anisotropic": _ANISOTROPIC,
-                        "OES_texture_float_linear": {}}
 
 # ------------------------------------------------------------- parameters --
 MIN_FILTERS = frozenset((GL.NEAREST, GL.LINEAR, GL.NEAREST_MIPMAP_NEAREST,
@@ -228,8 +215,6 @@ class TextureMixin:
         self._tex_units = [dict.fromkeys(self._texture_targets()) for _ in range(units)]
         self._sampler_units = [None] * units
         self._textures = weakref.WeakSet()   # live textures: the memory budget
-        self._extensions_on = frozenset()
-        self._extension_objects = {}
 
     def _texture_targets(self):
         return (GL.TEXTURE_2D, GL.TEXTURE_CUBE_MAP) + (
@@ -251,8 +236,10 @@ class TextureMixin:
     def _texture_bytes(self):
         """Texel storage of the live textures (a texture the program dropped without
         deleteTexture stops counting when Python collects it, as a browser's GC frees
-        it)."""
-        return sum(i.data.nbytes for t in self._textures for i in t._images.values())
+        it).  A deleted texture stops counting too, though a framebuffer that is not
+        bound may still hold its images (ES 3.0 §4.4.2.3) until it lets them go."""
+        return sum(i.data.nbytes for t in self._textures if not t._deleted
+                   for i in t._images.values())
 
     def isTexture(self, texture):
         texture = args.obj(texture, WebGLTexture, "isTexture")
@@ -268,7 +255,8 @@ class TextureMixin:
             for target, bound in unit.items():
                 if bound is texture:
                     unit[target] = None
-        texture._images.clear()
+        # the images stay: a framebuffer that is not bound keeps its attachment and so
+        # the storage (ES 3.0 §4.4.2.3); the object goes when nothing refers to it
         texture._changed()
 
     def bindTexture(self, target, texture):
@@ -298,7 +286,7 @@ class TextureMixin:
     def _check_param(self, table, pname, value):
         """The value to store, or None after recording the error."""
         if pname == TEXTURE_MAX_ANISOTROPY_EXT and \
-                "EXT_texture_filter_anisotropic" in self._extensions_on:
+                self._extension_enabled("EXT_texture_filter_anisotropic"):
             if not float(value) >= 1.0:          # the extension: INVALID_VALUE below 1
                 return self._error(GL.INVALID_VALUE)
             return min(float(value), MAX_ANISOTROPY)
@@ -344,7 +332,7 @@ class TextureMixin:
         table = self._param_table()
         immutable_pnames = (GL.TEXTURE_IMMUTABLE_FORMAT, GL.TEXTURE_IMMUTABLE_LEVELS) \
             if self._webgl2 else ()
-        if "EXT_texture_filter_anisotropic" in self._extensions_on:
+        if self._extension_enabled("EXT_texture_filter_anisotropic"):
             immutable_pnames += (TEXTURE_MAX_ANISOTROPY_EXT,)
         if pname not in table and pname not in immutable_pnames:
             return self._error(GL.INVALID_ENUM)
@@ -570,6 +558,7 @@ class TextureMixin:
         texels = self._unpack(dims, w, h, d, format, type, img.fmt, src, what)
         if texels is None:
             return
+        sync_depth_texels(self, tex)
         img.data[z:z + d, y:y + h, x:x + w] = texels
         tex._changed()
 
@@ -775,57 +764,38 @@ class TextureMixin:
         err = self._size_error(target, level, w, h, 1)
         if err or border != 0:
             return self._error(GL.INVALID_VALUE)
-        if not self._framebuffer_complete():
-            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
+        err = self._copy_source_error(fmt)
+        if err:
+            return self._error(err)
         tex = self._bound_texture(target)
         if tex is None:
             return
-        if tex._immutable:
+        if tex._immutable or self._copy_feedback_loop(tex, *self._face_level(target, level)):
             return self._error(GL.INVALID_OPERATION)
         if not self._fits_budget(tex, target, level, w, h, 1, fmt):
             return
         img = TextureImage(w, h, 1, internalformat, fmt)
-        img.data[0] = self._read_fb(x, y, w, h, fmt)
+        img.data[0] = self._read_color_rect(x, y, w, h, fmt)
         self._store_image(tex, target, level, img)
 
     def copyTexSubImage2D(self, target, level, xoffset, yoffset, x, y, width, height):
         self._copy_sub(2, target, level, xoffset, yoffset, 0, x, y, width, height)
 
     def _copy_format(self, internalformat):
-        """The Format a copy from the RGBA8 default framebuffer makes (ES 3.0 §3.8.5,
-        table 3.15: sized formats must match its 8-bit components), or None after the
-        error."""
+        """The Format copyTexImage2D makes (ES 3.0 §3.8.5: an unsized base format, or in
+        WebGL 2 a sized color format), or None after the error.  Whether the read buffer
+        can be copied into it is readback.py's _copy_source_error (table 3.15)."""
         unsized = {GL.RGBA: "RGBA", GL.RGB: "RGB", GL.LUMINANCE_ALPHA: "LA",
                    GL.LUMINANCE: "L", GL.ALPHA: "A"}
-        sized = {GL.RGBA8: "RGBA", GL.RGB8: "RGB", GL.RG8: "RG", GL.R8: "R"} \
-            if self._webgl2 else {}
-        base = unsized.get(internalformat) or sized.get(internalformat)
-        if base is None:
-            known = internalformat in F.TABLE_2 and self._webgl2
-            return self._error(GL.INVALID_OPERATION if known else GL.INVALID_ENUM)
-        if "A" in base and not self._fb.has_alpha:
+        base = unsized.get(internalformat)
+        if base is not None:
+            return F._f(base, base, F.UNORM8, "unorm", renderable=True, sized=False)
+        entry = F.TABLE_2.get(internalformat) if self._webgl2 else None
+        if entry is None:
+            return self._error(GL.INVALID_ENUM)
+        if entry[0].kind == "depth":
             return self._error(GL.INVALID_OPERATION)
-        return F._f(base, base, F.UNORM8, "unorm", renderable=True,
-                    sized=internalformat in sized)
-
-    def _read_fb(self, x, y, w, h, fmt):
-        """(h, w, 4) stored texels of a framebuffer rectangle; outside it 0 (WebGL 1.0
-        §5.14.8)."""
-        rgba = np.zeros((h, w, 4), dtype=np.uint8)
-        fb = self._fb
-        x0, y0 = max(x, 0), max(y, 0)
-        x1, y1 = min(x + w, fb.width), min(y + h, fb.height)
-        if x0 < x1 and y0 < y1:
-            part = np.zeros((y1 - y0, x1 - x0, 4), dtype=np.uint8)
-            fb.read_rgba8(x0, y0, x1 - x0, y1 - y0, ffi.from_buffer("uint8_t[]", part),
-                          (x1 - x0) * 4)
-            if not fb.has_alpha:
-                part[..., 3] = 255
-            rgba[y0 - y:y1 - y, x0 - x:x1 - x] = part
-        comp = _format_components(rgba.astype(np.float64) / 255.0, {
-            "RGBA": GL.RGBA, "RGB": GL.RGB, "LA": GL.LUMINANCE_ALPHA, "L": GL.LUMINANCE,
-            "A": GL.ALPHA, "RG": GL.RG, "R": GL.RED}[fmt.base])
-        return F.quantize(F.to_rgba(comp, fmt.base, False), fmt)
+        return entry[0]
 
     def _copy_sub(self, dims, target, level, xoffset, yoffset, zoffset, x, y, width,
                   height):
@@ -845,43 +815,15 @@ class TextureMixin:
         if min(xo, yo, zo, w, h) < 0 or xo + w > img.width or yo + h > img.height or \
                 zo >= max(img.depth, 1):
             return self._error(GL.INVALID_VALUE)
-        if img.fmt.storage != F.UNORM8 and img.fmt.kind not in ("unorm", "srgb"):
+        err = self._copy_source_error(img.fmt)
+        if err:
+            return self._error(err)
+        face, _ = self._face_level(target, level)
+        if self._copy_feedback_loop(tex, face, level, zo):
             return self._error(GL.INVALID_OPERATION)
-        if "A" in img.fmt.base and not self._fb.has_alpha:
-            return self._error(GL.INVALID_OPERATION)
-        if not self._framebuffer_complete():
-            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
-        img.data[zo, yo:yo + h, xo:xo + w] = self._read_fb(x, y, w, h, img.fmt)
+        sync_depth_texels(self, tex)
+        img.data[zo, yo:yo + h, xo:xo + w] = self._read_color_rect(x, y, w, h, img.fmt)
         tex._changed()
-
-    # --------------------------------------------------------- extensions --
-    def _enabled_extensions(self):
-        on = self._extensions_on
-        # ES 3.0 has the unsized depth formats of WEBGL_depth_texture built in
-        return on | {"WEBGL_depth_texture"} if self._webgl2 else on
-
-    def _texture_extensions(self):
-        return TEXTURE_EXTENSIONS_2 if self._webgl2 else TEXTURE_EXTENSIONS_1
-
-    def _get_texture_extension(self, name):
-        """The extension object of a texture extension (enabling it), or None.  Names
-        compare case-insensitively (WebGL 1.0 §5.14.14)."""
-        for ext_name, consts in self._texture_extensions().items():
-            if ext_name.lower() == name.lower():
-                obj = self._extension_objects.get(ext_name)
-                if obj is None:
-                    obj = type(ext_name, (), dict(consts))()
-                    self._extension_objects[ext_name] = obj
-                    self._extensions_on = self._extensions_on | {ext_name}
-                return obj
-        return None
-
-    def _max_anisotropy(self):
-        """getParameter(MAX_TEXTURE_MAX_ANISOTROPY_EXT): only once the extension is
-        enabled."""
-        if "EXT_texture_filter_anisotropic" not in self._extensions_on:
-            return self._error(GL.INVALID_ENUM)
-        return MAX_ANISOTROPY
 
     # ---------------------------------------------------------------- draws --
     def _sampler_bindings(self, ex):
@@ -996,8 +938,8 @@ class TextureMixin:
         integer = fmt.storage in (F.INT32, F.UINT32)
         nearest = minf in NEAREST_ONLY and magf == GL.NEAREST
         filterable = fmt.filterable or (fmt.kind == "float" and fmt.bits == "32" and
-                                        "OES_texture_float_linear" in
-                                        self._enabled_extensions())
+                                        self._extension_enabled(
+                                            "OES_texture_float_linear"))
         if (integer or not filterable or (fmt.kind == "depth" and
                                           params[GL.TEXTURE_COMPARE_MODE] == GL.NONE)) \
                 and not nearest:
@@ -1191,7 +1133,7 @@ class Texture2Mixin:
             return None
         pname = args.uint32(pname)
         aniso = pname == TEXTURE_MAX_ANISOTROPY_EXT and \
-            "EXT_texture_filter_anisotropic" in self._extensions_on
+            self._extension_enabled("EXT_texture_filter_anisotropic")
         if pname not in SAMPLING_PARAMS_2 and not aniso:
             return self._error(GL.INVALID_ENUM)
         return sampler._params[pname]
