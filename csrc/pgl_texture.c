@@ -31,6 +31,15 @@
  *     filter the same 0..255 values with float weights.  A perspective plane drawn
  *     with each of the six min filters and each wrap mode matched Mesa's image
  *     bit for bit (except at most 0.1% of pixels off by 1).
+ *     A per-lane LOD (bias, explicit LOD, gradients) with unlike min and mag image
+ *     filters (e.g. LINEAR_MIPMAP_LINEAR + NEAREST) also filters in float, with the
+ *     LOD fraction unquantized: llvmpipe gives such lookups one LOD per element, and
+ *     its AoS sampler takes per-element LODs only when min and mag image filters are
+ *     the same (lp_build_sample_soa_code, Mesa 22.3-23.0: `use_aos &= num_lods <=
+ *     num_quads || min_img_filter == mag_img_filter`; see aos_lod_ok).  Measured with
+ *     the conformance suite: textureLod and texture(bias) over LINEAR_MIPMAP_LINEAR +
+ *     NEAREST went from 1/255 (and 2/255) off on 394 and 682 of 1024 pixels to equal
+ *     Mesa's images; so did generateMipmap's trilinear case.
  *   - FLOAT32: float32 weights, lerp a + w * (b - a) (llvmpipe's float lerp).  The same
  *     57-point ramp in RGBA16F: 55 results equal llvmpipe's, 2 differ by 1/255
  *     (llvmpipe's weights round differently in the last float bits).
@@ -60,14 +69,31 @@
  * its own way (lp_build_cube_lookup); on the same all-around view the LODs differ by
  * 0.05 on average and by half a level at most, at oblique angles near face edges.
  *
+ * Speed: the common lookup (2D, UNORM8, REPEAT / CLAMP_TO_EDGE, no offset, comparison
+ * or anisotropy, any filter, any LOD mode) takes a fast path (pgl_tex_fast_path) that
+ * computes the general path's results bit for bit, with the work per instruction done
+ * once, a whole batch per pass and 4 lanes per SSE2 vector (see its section).
+ *
  * Safety: every coordinate goes through clamped float -> int conversions (NaN, inf and
  * huge values give an in-range index), every texel index is wrapped or clamped into its
- * level, and every load is checked against the level's byte size; a lookup can read
- * nothing outside the levels it was given.
+ * level, and every load is checked against the level's byte size (the fast path checks
+ * each level's size once, for all its texels, and clamps every index into the level
+ * again after the wrap); a lookup can read nothing outside the levels it was given.
  */
 #include <math.h>
 #include <string.h>
 #include "pgl_texture.h"
+#if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
+#include <emmintrin.h>
+#endif
+
+/* Bodies inlined where they are called: the per-target footprints (constant loop
+ * counts) and the fast path's 4-lane steps (constants set up once per loop). */
+#if defined(__GNUC__)
+#define TEX_INLINE static inline __attribute__((always_inline))
+#else
+#define TEX_INLINE static inline
+#endif
 
 static inline float f32(uint32_t u) { float f; memcpy(&f, &u, sizeof f); return f; }
 static inline uint32_t u32(float f) { uint32_t u; memcpy(&u, &f, sizeof u); return u; }
@@ -88,8 +114,19 @@ static inline int32_t ifloor(float x)
     return (float)i > c ? i - 1 : i;
 }
 
-/* Floor division by 256 and the remainder, without shifting negative values. */
-static inline int32_t div256(int32_t x) { return x >= 0 ? x / 256 : -((255 - x) / 256); }
+/* floor(x / 256) for any int32 x, without a branch or a shift of a negative value:
+ * x + 2^31 (in unsigned) is in [0, 2^32), its floor division by 256 is floor(x / 256)
+ * + 2^23. */
+static inline int32_t div256(int32_t x)
+{
+    return (int32_t)(((uint32_t)x + 0x80000000u) >> 8) - 0x800000;
+}
+
+/* fmaxf (a NaN operand loses) without the libm call GCC emits for it. */
+static inline float fmax_nan(float a, float b)
+{
+    return a > b || b != b ? a : b;
+}
 
 /* a mod n in [0, n) for n >= 1.  Indices are almost always within one period of the
  * range (coordinates are reduced first, see texel_coord): that case costs two compares,
@@ -106,15 +143,16 @@ static inline int32_t imod(int32_t a, int32_t n)
     return r < 0 ? r + n : r;
 }
 
-/* s - floor(s) without a libm call (x86-64's baseline has no SSE4.1 roundss): exact
- * for |s| < 2^23; larger floats are integers (fraction 0); NaN gives 0. */
+/* s - floor(s) in [0, 1] without a libm call (x86-64's baseline has no SSE4.1
+ * roundss) or a branch (the fast path runs it over 4 lanes as one vector): exact for
+ * |s| < 2^23; larger floats are integers (fraction 0); NaN and infinities give 0. */
 static inline float fract_f(float s)
 {
-    if (!(fabsf(s) < 0x1p23f))
-        return 0.0f;
-    float t = (float)(int32_t)s;                  /* truncation, |s| < 2^23 */
+    int big = !(fabsf(s) < 0x1p23f);
+    float t = (float)(int32_t)(big ? 0.0f : s);   /* truncation, |s| < 2^23 */
     float f = s - t;
-    return f < 0.0f ? f + 1.0f : f;
+    f = f < 0.0f ? f + 1.0f : f;
+    return big ? 0.0f : f;
 }
 
 /* lp_build_fast_log2: exponent + mantissa - 1, exact at powers of two; 0 -> -127. */
@@ -272,7 +310,7 @@ static inline axis axis_linear(float u, int unorm8)
     if (unorm8) {
         int32_t fx = ifloor(u * 256.0f + 0.5f) - 128;   /* |u| <= 2^16: no overflow */
         a.i[0] = div256(fx);
-        a.w8 = fx - a.i[0] * 256;
+        a.w8 = (int32_t)((uint32_t)fx & 255u);       /* fx - 256 * floor(fx / 256) */
         a.w = (float)a.w8 / 256.0f;
     } else {
         float x = u - 0.5f;
@@ -359,6 +397,7 @@ typedef struct {
     int32_t off[3];
     int shadow;
     float ref;
+    int lane_lod;              /* the LOD is per lane: bias, explicit or gradients */
 } lookup;
 
 /* ES 3.0 §3.8.16: the comparison result of one texel. */
@@ -381,16 +420,37 @@ static int simple_wrap(int32_t mode)
     return mode == PGL_GL_REPEAT || mode == PGL_GL_CLAMP_TO_EDGE;
 }
 
+/* The image filter (NEAREST or LINEAR) of a min or mag filter. */
+static int image_filter(int32_t filter)
+{
+    return filter == PGL_GL_LINEAR || filter == PGL_GL_LINEAR_MIPMAP_NEAREST
+           || filter == PGL_GL_LINEAR_MIPMAP_LINEAR ? PGL_GL_LINEAR : PGL_GL_NEAREST;
+}
+
+/* Which sampler llvmpipe builds for a lookup (lp_build_sample_soa_code): its 8-bit AoS
+ * path needs a format that fits 8-bit unorm, no comparison, simple wraps, and one LOD
+ * per quad unless min and mag image filters are the same (`use_aos &= num_lods <=
+ * num_quads || min_img_filter == mag_img_filter`): a bias, an explicit LOD or
+ * gradients make its LOD per element, so with min != mag those lookups filter in
+ * float.  Measured against Mesa on textureLod / texture(bias) with
+ * LINEAR_MIPMAP_LINEAR + NEAREST: see the file comment. */
+static int aos_lod_ok(const pgl_texture *t, int lane_lod)
+{
+    return !lane_lod || image_filter(t->min_filter) == image_filter(t->mag_filter);
+}
+
 /* The 8-bit filtering path, where llvmpipe takes its AoS sampler: UNORM8 texels not
  * replaced by 0/1 comparison results, a non-cube target, REPEAT or CLAMP_TO_EDGE on
- * every filtered axis (lp_is_simple_wrap_mode).  Everything else (seamless cubes,
- * MIRRORED_REPEAT) filters the 0..255 values in float, as llvmpipe's SoA path does. */
+ * every filtered axis (lp_is_simple_wrap_mode), a LOD aos_lod_ok accepts.  Everything
+ * else (seamless cubes, MIRRORED_REPEAT) filters the 0..255 values in float, as
+ * llvmpipe's SoA path does. */
 static inline int unorm8_path(const pgl_texture *t, const lookup *q)
 {
     return t->texel == PGL_TEXEL_UNORM8
            && !(q->shadow && t->compare_mode == PGL_GL_COMPARE_REF_TO_TEXTURE)
            && q->target != PGL_TEX_CUBE && simple_wrap(t->wrap_s) && simple_wrap(t->wrap_t)
-           && (q->target != PGL_TEX_3D || simple_wrap(t->wrap_r));
+           && (q->target != PGL_TEX_3D || simple_wrap(t->wrap_r))
+           && aos_lod_ok(t, q->lane_lod);
 }
 
 static inline float lerp(int unorm8, float a, float b, const axis *ax)
@@ -487,38 +547,59 @@ static void sample_level(const pgl_texture *t, const pgl_tex_level *L, const loo
 
 /* ---------------------------------------------------------------- mipmapping ---- */
 
+/* The levels a lookup at LOD lambda (already biased and clamped) filters, ES 3.0
+ * §3.8.10.4: level d[0] alone (n = 1) or d[0] and d[1] blended by w (n = 2; w8 its
+ * 8-bit fraction, truncated, for the UNORM8 path), with the image filter `linear`.
+ * l is in [0, 64] (NaN -> 0), so truncation is floor and the integer ceil is exact. */
+typedef struct {
+    int32_t d[2];
+    int n, linear;
+    float w;
+    int32_t w8;
+} mip_pick;
+
+static inline mip_pick pick_levels(const pgl_texture *t, float lambda)
+{
+    int32_t filter = lambda <= 0.0f ? t->mag_filter : t->min_filter;
+    int32_t q_last = t->nlevels - 1;
+    mip_pick m = { { 0, 0 }, 1, image_filter(filter) == PGL_GL_LINEAR, 0.0f, 0 };
+    if (filter == PGL_GL_NEAREST || filter == PGL_GL_LINEAR)
+        return m;
+    float l = clampf(lambda, 0.0f, 64.0f);
+    if (filter == PGL_GL_NEAREST_MIPMAP_NEAREST || filter == PGL_GL_LINEAR_MIPMAP_NEAREST) {
+        float x = l + 0.5f;                          /* d = ceil(l + 1/2) - 1 */
+        int32_t d = l <= 0.5f ? 0 : (int32_t)x - ((float)(int32_t)x < x ? 0 : 1);
+        m.d[0] = d < q_last ? d : q_last;
+        return m;
+    }
+    int32_t d1 = (int32_t)l;
+    if (d1 >= q_last) {
+        m.d[0] = q_last;
+        return m;
+    }
+    m.d[0] = d1;
+    m.d[1] = d1 + 1;
+    m.n = 2;
+    m.w = l - (float)d1;
+    m.w8 = (int32_t)(m.w * 256.0f);
+    return m;
+}
+
 /* ES 3.0 §3.8.10.4: the filtered value at LOD lambda (already biased and clamped). */
 static void sample_lod(const pgl_texture *t, const lookup *q, float lambda, float out[4])
 {
-    int mag = lambda <= 0.0f;
-    int32_t filter = mag ? t->mag_filter : t->min_filter;
-    int32_t q_last = t->nlevels - 1;
-    int linear = filter == PGL_GL_LINEAR || filter == PGL_GL_LINEAR_MIPMAP_NEAREST
-                 || filter == PGL_GL_LINEAR_MIPMAP_LINEAR;
-    if (filter == PGL_GL_NEAREST || filter == PGL_GL_LINEAR) {
-        sample_level(t, &t->levels[0], q, linear, out);
+    mip_pick m = pick_levels(t, lambda);
+    sample_level(t, &t->levels[m.d[0]], q, m.linear, out);
+    if (m.n == 1)
         return;
-    }
-    float l = clampf(lambda, 0.0f, 64.0f);
-    if (filter == PGL_GL_NEAREST_MIPMAP_NEAREST || filter == PGL_GL_LINEAR_MIPMAP_NEAREST) {
-        int32_t d = l <= 0.5f ? 0 : (int32_t)ceilf(l + 0.5f) - 1;
-        sample_level(t, &t->levels[d < q_last ? d : q_last], q, linear, out);
-        return;
-    }
-    int32_t d1 = (int32_t)floorf(l);
-    if (d1 >= q_last) {
-        sample_level(t, &t->levels[q_last], q, linear, out);
-        return;
-    }
-    float v1[4], v2[4];
-    sample_level(t, &t->levels[d1], q, linear, v1);
-    sample_level(t, &t->levels[d1 + 1], q, linear, v2);
+    float v2[4];
+    sample_level(t, &t->levels[m.d[1]], q, m.linear, v2);
     int unorm8 = unorm8_path(t, q);
     axis w;
-    w.w = l - (float)d1;
-    w.w8 = (int32_t)(w.w * 256.0f);     /* 8-bit LOD fraction for the UNORM8 path */
+    w.w = m.w;
+    w.w8 = m.w8;
     for (int c = 0; c < 4; c++)
-        out[c] = lerp(unorm8, v1[c], v2[c], &w);
+        out[c] = lerp(unorm8, out[c], v2[c], &w);
 }
 
 /* lambda of ES 3.0 §3.8.10.4 from texel-space derivatives, as llvmpipe computes it
@@ -527,14 +608,14 @@ static void sample_lod(const pgl_texture *t, const lookup *q, float lambda, floa
  * / 2.  Since fast_log2 is exact at powers of two, the NEAREST_MIPMAP thresholds
  * (lambda = k + 1/2) fall exactly at rho = 2^k * sqrt(2), where llvmpipe's lp_build_ilog2
  * puts them. */
-static float lod_from_derivs(const float dx[3], const float dy[3], int dims)
+TEX_INLINE float lod_from_derivs(const float dx[3], const float dy[3], int dims)
 {
     float xx = 0.0f, yy = 0.0f;
     for (int k = 0; k < dims; k++) {
         xx += dx[k] * dx[k];
         yy += dy[k] * dy[k];
     }
-    return 0.5f * fast_log2(fmaxf(xx, yy));
+    return 0.5f * fast_log2(fmax_nan(xx, yy));
 }
 
 /* Base-level size per filtered axis. */
@@ -546,44 +627,56 @@ static void base_size(const pgl_texture *t, float size[3])
     size[2] = (float)L->depth;
 }
 
-/* The lookup point of lane l: coordinates (cube: projected on `face`, or on the face
- * the lane's own direction selects when face < 0), offsets, reference. */
-static inline lookup lane_lookup(const uint32_t *regs, const uint32_t *w, int l, int face)
+/* A cube lookup's direction c becomes (s, t) of the face it selects (face < 0), or of
+ * `face`, the quad's (for its derivatives: table 3.21's sc, tc, ma of that face
+ * whatever the major axis); returns the face. */
+static int cube_project(float c[3], int face)
+{
+    float r[3] = { c[0], c[1], c[2] };
+    if (face < 0)
+        return cube_st(r, &c[0], &c[1]);
+    float sgn = (face & 1) ? -1.0f : 1.0f, sc, tc;
+    float ma = fabsf(r[face >> 1]);
+    switch (face >> 1) {
+    case 0: sc = -sgn * r[2]; tc = -r[1]; break;
+    case 1: sc = r[0]; tc = sgn * r[2]; break;
+    default: sc = sgn * r[0]; tc = -r[1]; break;
+    }
+    c[0] = 0.5f * (sc / ma + 1.0f);
+    c[1] = 0.5f * (tc / ma + 1.0f);
+    return face;
+}
+
+/* The coordinate registers of lane l for target (the 3rd is 0 for 2D). */
+TEX_INLINE void lane_coords(const uint32_t *regs, const uint32_t *w, int l, int target,
+                            float out[3])
+{
+    int nc = tex_coords(target);
+    const uint32_t *c = regs + (size_t)w[4] * PGL_LANES + (size_t)l;
+    out[2] = 0.0f;
+    for (int k = 0; k < nc; k++)
+        out[k] = f32(c[(size_t)k * PGL_LANES]);
+}
+
+/* The lookup point of lane l: coordinates (cube: projected on the face the lane's own
+ * direction selects), offsets, reference. */
+static inline void lane_lookup(const uint32_t *regs, const uint32_t *w, int l, lookup *q)
 {
     uint32_t b = w[3];
-    lookup q;
-    memset(&q, 0, sizeof q);
-    q.target = (int)(b & 3u);
-    int nc = tex_coords(q.target);
+    memset(q, 0, sizeof *q);     /* filled in place: a copy would reload fresh stores */
+    q->target = (int)(b & 3u);
+    int nc = tex_coords(q->target);
     const uint32_t *c = regs + (size_t)w[4] * PGL_LANES + (size_t)l;
-    for (int k = 0; k < nc; k++)
-        q.c[k] = f32(c[(size_t)k * PGL_LANES]);
-    q.shadow = (b & PGL_TEX_SHADOW) != 0;
-    if (q.shadow)
-        q.ref = f32(c[(size_t)nc * PGL_LANES]);
+    lane_coords(regs, w, l, q->target, q->c);
+    q->shadow = (b & PGL_TEX_SHADOW) != 0;
+    q->lane_lod = (b & PGL_TEX_LOD_MASK) != PGL_TEX_LOD_IMPLICIT;
+    if (q->shadow)
+        q->ref = f32(c[(size_t)nc * PGL_LANES]);
     if (b & PGL_TEX_OFFSET)
         for (int k = 0; k < 3; k++)
-            q.off[k] = (int32_t)(int8_t)(uint8_t)(w[6] >> (8 * k));
-    if (q.target == PGL_TEX_CUBE) {
-        float r[3] = { q.c[0], q.c[1], q.c[2] };
-        if (face < 0) {
-            q.face = cube_st(r, &q.c[0], &q.c[1]);
-        } else {
-            /* projected onto the quad's face (for its derivatives): table 3.21's sc,
-               tc, ma of that face whatever the major axis */
-            float sgn = (face & 1) ? -1.0f : 1.0f, sc, tc;
-            float ma = fabsf(r[face >> 1]);
-            switch (face >> 1) {
-            case 0: sc = -sgn * r[2]; tc = -r[1]; break;
-            case 1: sc = r[0]; tc = sgn * r[2]; break;
-            default: sc = sgn * r[0]; tc = -r[1]; break;
-            }
-            q.c[0] = 0.5f * (sc / ma + 1.0f);
-            q.c[1] = 0.5f * (tc / ma + 1.0f);
-            q.face = face;
-        }
-    }
-    return q;
+            q->off[k] = (int32_t)(int8_t)(uint8_t)(w[6] >> (8 * k));
+    if (q->target == PGL_TEX_CUBE)
+        q->face = cube_project(q->c, -1);
 }
 
 /* Where a lookup samples: its LOD and, for anisotropic filtering, n > 1 samples spread
@@ -600,14 +693,14 @@ typedef struct {
  * Applied to 2D and 2D array lookups; DEVIATION: llvmpipe's own anisotropic filter
  * (lp_bld_sample.c) weights its samples differently, so results differ within the
  * filter's blur.  Without anisotropy this is lod_from_derivs. */
-static footprint make_footprint(const pgl_texture *t, int target, const float dx[3],
-                                const float dy[3], int dims, const float size[3])
+TEX_INLINE footprint make_footprint(const pgl_texture *t, int target, const float dx[3],
+                                   const float dy[3], int dims, const float size[3])
 {
     footprint f = { lod_from_derivs(dx, dy, dims), 1, { 0.0f, 0.0f } };
     if (!(t->max_anisotropy > 1.0f) || (target != PGL_TEX_2D && target != PGL_TEX_2D_ARRAY))
         return f;
     float xx = dx[0] * dx[0] + dx[1] * dx[1], yy = dy[0] * dy[0] + dy[1] * dy[1];
-    float pmax2 = fmaxf(xx, yy), pmin2 = fminf(xx, yy);
+    float pmax2 = fmax_nan(xx, yy), pmin2 = fminf(xx, yy);
     float limit = clampf(floorf(t->max_anisotropy), 1.0f, 16.0f);
     float ratio = pmin2 > 0.0f ? sqrtf(pmax2 / pmin2) : limit;   /* NaN -> limit below */
     int32_t n = (int32_t)clampf(ceilf(ratio), 1.0f, limit);
@@ -623,23 +716,40 @@ static footprint make_footprint(const pgl_texture *t, int target, const float dx
 
 /* Implicit LOD of the quad starting at lane l0 (ES 3.0 §3.8.10.4, llvmpipe's
  * per-quad rho). */
-static footprint quad_footprint(const pgl_texture *t, const uint32_t *regs,
-                                const uint32_t *w, int l0, int n)
+TEX_INLINE footprint quad_footprint_of(const pgl_texture *t, const uint32_t *regs,
+                                      const uint32_t *w, int l0, int n, int target)
 {
-    int target = (int)(w[3] & 3u), dims = filter_dims(target);
-    lookup q0 = lane_lookup(regs, w, l0, -1);
-    int face = target == PGL_TEX_CUBE ? q0.face : 0;
-    if (target == PGL_TEX_CUBE)
-        q0 = lane_lookup(regs, w, l0, face);
-    lookup q1 = l0 + 1 < n ? lane_lookup(regs, w, l0 + 1, face) : q0;
-    lookup q2 = l0 + 2 < n ? lane_lookup(regs, w, l0 + 2, face) : q0;
+    int dims = filter_dims(target);
+    float c0[3], c1[3], c2[3];
+    lane_coords(regs, w, l0, target, c0);
+    lane_coords(regs, w, l0 + 1 < n ? l0 + 1 : l0, target, c1);
+    lane_coords(regs, w, l0 + 2 < n ? l0 + 2 : l0, target, c2);
+    if (target == PGL_TEX_CUBE) {      /* every lane projected on the face of the first */
+        float own[3] = { c0[0], c0[1], c0[2] };
+        int face = cube_project(own, -1);
+        cube_project(c0, face);
+        cube_project(c1, face);
+        cube_project(c2, face);
+    }
     float size[3], dx[3] = { 0, 0, 0 }, dy[3] = { 0, 0, 0 };
     base_size(t, size);
     for (int k = 0; k < dims; k++) {
-        dx[k] = (q1.c[k] - q0.c[k]) * size[k];
-        dy[k] = (q2.c[k] - q0.c[k]) * size[k];
+        dx[k] = (c1[k] - c0[k]) * size[k];
+        dy[k] = (c2[k] - c0[k]) * size[k];
     }
     return make_footprint(t, target, dx, dy, dims, size);
+}
+
+/* quad_footprint_of, specialised per target (the loops then have constant counts). */
+static footprint quad_footprint(const pgl_texture *t, const uint32_t *regs,
+                                const uint32_t *w, int l0, int n)
+{
+    switch (w[3] & 3u) {
+    case PGL_TEX_2D: return quad_footprint_of(t, regs, w, l0, n, PGL_TEX_2D);
+    case PGL_TEX_CUBE: return quad_footprint_of(t, regs, w, l0, n, PGL_TEX_CUBE);
+    case PGL_TEX_3D: return quad_footprint_of(t, regs, w, l0, n, PGL_TEX_3D);
+    default: return quad_footprint_of(t, regs, w, l0, n, PGL_TEX_2D_ARRAY);
+    }
 }
 
 /* textureGrad: the footprint of lane l from its gradient registers.  A cube's gradients
@@ -709,7 +819,8 @@ static void store_incomplete(uint32_t *regs, const uint32_t *w, int l)
 static void tex_lane(const pgl_texture *t, uint32_t *regs, const uint32_t *w, int l,
                      const footprint *fp)
 {
-    lookup q = lane_lookup(regs, w, l, -1);
+    lookup q;
+    lane_lookup(regs, w, l, &q);
     if (q.shadow && t->depth_clamp)
         q.ref = clampf(q.ref, 0.0f, 1.0f);
     /* ES 3.0 §3.8.13: integer textures are complete only with NEAREST filters, so
@@ -738,37 +849,420 @@ static void tex_lane(const pgl_texture *t, uint32_t *regs, const uint32_t *w, in
     store4(regs, w[1], l, bits);
 }
 
+/* The footprints of the quad at lanes q0..end-1, all computed before any result is
+ * stored: the result rows may be the coordinate rows the quad's footprint reads. */
+static void quad_footprints(const pgl_texture *t, const uint32_t *regs, const uint32_t *w,
+                            int q0, int end, int n, footprint fp[4])
+{
+    uint32_t mode = w[3] & PGL_TEX_LOD_MASK;
+    const uint32_t *e = regs + (size_t)w[5] * PGL_LANES;
+    footprint quad = { 0.0f, 1, { 0.0f, 0.0f } };
+    switch (mode) {
+    case PGL_TEX_LOD_IMPLICIT:
+        quad = quad_footprint(t, regs, w, q0, n);
+        for (int l = q0; l < end; l++)
+            fp[l - q0] = quad;
+        break;
+    case PGL_TEX_LOD_BIAS:       /* ES 3.0 §3.8.10.4: the bias clamped */
+        quad = quad_footprint(t, regs, w, q0, n);
+        for (int l = q0; l < end; l++) {
+            fp[l - q0] = quad;
+            fp[l - q0].lambda += clampf(f32(e[l]), -(float)PGL_MAX_TEXTURE_LOD_BIAS,
+                                        (float)PGL_MAX_TEXTURE_LOD_BIAS);
+        }
+        break;
+    case PGL_TEX_LOD_EXPLICIT:
+        for (int l = q0; l < end; l++) {
+            fp[l - q0] = quad;
+            fp[l - q0].lambda = f32(e[l]);
+        }
+        break;
+    default:
+        for (int l = q0; l < end; l++)
+            fp[l - q0] = grad_footprint(t, regs, w, l);
+        break;
+    }
+}
+
+/* ------------------------------------------------------------ UNORM8 2D fast path -- */
+
+/* The common lookup (a 2D UNORM8 texture, REPEAT or CLAMP_TO_EDGE, no offset, shadow or
+ * anisotropy, on llvmpipe's 8-bit path: pgl_tex_fast_path) computes what the general
+ * path computes, bit for bit (tests/test_texture_speed_paths.py compares them over
+ * random and hostile coordinates and LODs), with the work per instruction done once:
+ * the levels' bounds are checked when the instruction starts (a level holding every
+ * texel of its width x height), so a texel is one unchecked 4-byte load at an index
+ * the wrap keeps inside the level; the four channels are filtered together in one
+ * 64-bit word (16 bits per channel); the coordinate math and the conversion to float
+ * run on 4 lanes at once with SSE2. */
+
+typedef struct {
+    const uint8_t *data;
+    int32_t width, height;
+} fast_level;
+
+typedef struct {
+    fast_level levels[PGL_MAX_TEXTURE_LEVELS];
+    int32_t wrap_s, wrap_t;
+} fast2d;
+
+/* The texture of a TEX instruction with flags b takes the fast path (the caller has
+ * checked usable()); fills f.  The image-filter condition is aos_lod_ok's. */
+static int fast2d_init(const pgl_texture *t, uint32_t b, fast2d *f)
+{
+    if ((b & 3u) != PGL_TEX_2D || (b & (PGL_TEX_SHADOW | PGL_TEX_OFFSET))
+        || t->texel != PGL_TEXEL_UNORM8 || t->max_anisotropy > 1.0f
+        || !simple_wrap(t->wrap_s) || !simple_wrap(t->wrap_t)
+        || !aos_lod_ok(t, (b & PGL_TEX_LOD_MASK) != PGL_TEX_LOD_IMPLICIT))
+        return 0;
+    for (int32_t k = 0; k < t->nlevels; k++) {
+        const pgl_tex_level *L = &t->levels[k];
+        if (!level_ok(L) || L->width > 1 << 14 || L->height > 1 << 14
+            || (uint64_t)L->width * (uint64_t)L->height * 4u > (uint64_t)L->size)
+            return 0;
+        f->levels[k].data = L->data;
+        f->levels[k].width = L->width;
+        f->levels[k].height = L->height;
+    }
+    f->wrap_s = t->wrap_s;
+    f->wrap_t = t->wrap_t;
+    return 1;
+}
+
+int pgl_tex_fast_path(const pgl_texture *t, uint32_t b)
+{
+    fast2d f;
+    return usable(t) && fast2d_init(t, b, &f);
+}
+
+/* The texel at byte offset x + y of a level (x = 4 * column, y = 4 * width * row, both
+ * in range) as R, B, G, A in the 16-bit fields 0, 1, 2, 3 of a word (the bytes
+ * assembled as one little-endian word, which compilers make one load). */
+static inline uint64_t fast_texel(const fast_level *L, int32_t x, int32_t y)
+{
+    const uint8_t *p = L->data + (uint32_t)x + (uint32_t)y;
+    uint32_t v = (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16
+                 | (uint32_t)p[3] << 24;
+    return (uint64_t)(v & 0x00FF00FFu) | (uint64_t)(v & 0xFF00FF00u) << 24;
+}
+
+/* lerp's UNORM8 case on four fields at once: a + floor(((b - a) * w + 128) / 256)
+ * = floor((a * (256 - w) + b * w + 128) / 256) (256 a is a multiple of 256), which
+ * stays below 2^16 in every field (at most 255 * 256 + 128), so no carry crosses. */
+static inline uint64_t lerp4(uint64_t a, uint64_t b, int32_t w8)
+{
+    uint64_t w = (uint32_t)w8;
+    return ((a * (256u - w) + b * w + 0x0080008000800080ull) >> 8) & 0x00FF00FF00FF00FFull;
+}
+
+/* The fast path runs over the whole batch in passes, lane arrays in, lane arrays out
+ * (the SoA layout of the registers), so that every loop has independent iterations:
+ * the LOD and levels of every lane; the texel indices and weights of 4 lanes at a
+ * time; the texel loads and the integer filter lane by lane; the second level of the
+ * lanes that blend two; the stores. */
+typedef struct {
+    const uint32_t *s, *t;      /* coordinate bits: the registers, or st when padded */
+    uint32_t st[2][PGL_LANES];
+    mip_pick m[PGL_LANES];
+    int32_t w[PGL_LANES], h[PGL_LANES], linear[PGL_LANES];  /* the level of this pass */
+    int32_t x0[PGL_LANES], x1[PGL_LANES], wx[PGL_LANES];
+    int32_t y0[PGL_LANES], y1[PGL_LANES], wy[PGL_LANES];
+    uint64_t v[PGL_LANES], v2[PGL_LANES];
+} fast_batch;
+
+/* One axis of sample_level's UNORM8 2D case for lanes k..k+3, each at its own level
+ * size n[k] and filter (texel_coord, axis_linear or axis_nearest, wrap_index): i0, and
+ * for linear i1 and the weight w8 of i1, the indices as byte offsets 4 * i * row[k]
+ * (row: the level's width for t, NULL for 1 for s; below 2^30, fast2d_init bounds the
+ * sizes by 2^14).  REPEAT reduces s to [0, 1] first, so u is in
+ * [0, n] and every index in [-1, n]: one period either way is the whole wrap.
+ * CLAMP_TO_EDGE clamps.  A final unsigned compare keeps every index inside the level
+ * even if that reasoning were wrong.  With SSE2 the 4 lanes are one vector (the same
+ * operations: maxps/minps are clampf's selects, cvttps2dq its truncation);
+ * PGL_TEX_NO_SSE2 builds the scalar loop, which tests/test_texture_speed_paths.py
+ * checks too.  |u| <= 16 * 2^14 (fast2d_init bounds the sizes): no overflow. */
+#if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
+
+static inline __m128i ifloor4(__m128 x)
+{
+    __m128 c = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-0x1p30f)), _mm_set1_ps(0x1p30f));
+    __m128i i = _mm_cvttps_epi32(c);
+    return _mm_add_epi32(i, _mm_castps_si128(_mm_cmpgt_ps(_mm_cvtepi32_ps(i), c)));
+}
+
+static inline __m128i wrap4(__m128i i, __m128i n, int repeat)
+{
+    __m128i last = _mm_sub_epi32(n, _mm_set1_epi32(1));
+    __m128i lt0 = _mm_cmplt_epi32(i, _mm_setzero_si128()), ge = _mm_cmpgt_epi32(i, last);
+    __m128i v;
+    if (repeat) {
+        v = _mm_sub_epi32(_mm_add_epi32(i, _mm_and_si128(lt0, n)), _mm_and_si128(ge, n));
+    } else {
+        v = _mm_andnot_si128(lt0, i);
+        v = _mm_or_si128(_mm_and_si128(ge, last), _mm_andnot_si128(ge, v));
+    }
+    __m128i bias = _mm_set1_epi32((int32_t)0x80000000u);
+    __m128i inside = _mm_cmplt_epi32(_mm_xor_si128(v, bias), _mm_xor_si128(n, bias));
+    return _mm_and_si128(v, inside);
+}
+
+/* 4 * i * row: madd of 16-bit halves (i, row < 2^15, their high halves 0) */
+static inline __m128i offset4(__m128i i, const int32_t *row)
+{
+    if (row)
+        i = _mm_madd_epi16(i, _mm_loadu_si128((const __m128i *)row));
+    return _mm_slli_epi32(i, 2);
+}
+
+TEX_INLINE void fast_axis(const uint32_t *s, const int32_t *size, const int32_t *linear,
+                          int repeat, const int32_t *row, int32_t *i0, int32_t *i1,
+                          int32_t *w8)
+{
+    __m128 x = _mm_castsi128_ps(_mm_loadu_si128((const __m128i *)s));
+    __m128i n = _mm_loadu_si128((const __m128i *)size);
+    if (repeat) {                                               /* fract_f */
+        __m128 small = _mm_cmplt_ps(_mm_andnot_ps(_mm_set1_ps(-0.0f), x),
+                                    _mm_set1_ps(0x1p23f));
+        __m128 f = _mm_sub_ps(x, _mm_cvtepi32_ps(_mm_cvttps_epi32(_mm_and_ps(x, small))));
+        f = _mm_add_ps(f, _mm_and_ps(_mm_cmplt_ps(f, _mm_setzero_ps()), _mm_set1_ps(1.0f)));
+        x = _mm_and_ps(f, small);
+    }
+    x = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-16.0f)), _mm_set1_ps(16.0f));
+    __m128 u = _mm_add_ps(_mm_mul_ps(x, _mm_cvtepi32_ps(n)), _mm_setzero_ps());
+    __m128i fx = _mm_sub_epi32(
+        ifloor4(_mm_add_ps(_mm_mul_ps(u, _mm_set1_ps(256.0f)), _mm_set1_ps(0.5f))),
+        _mm_set1_epi32(128));
+    __m128i lin = _mm_loadu_si128((const __m128i *)linear);
+    __m128i il = _mm_sub_epi32(                                  /* div256 */
+        _mm_srli_epi32(_mm_add_epi32(fx, _mm_set1_epi32((int32_t)0x80000000u)), 8),
+        _mm_set1_epi32(0x800000));
+    __m128i i = _mm_or_si128(_mm_and_si128(lin, il), _mm_andnot_si128(lin, ifloor4(u)));
+    _mm_storeu_si128((__m128i *)i0, offset4(wrap4(i, n, repeat), row));
+    _mm_storeu_si128((__m128i *)i1,
+                     offset4(wrap4(_mm_add_epi32(i, _mm_set1_epi32(1)), n, repeat), row));
+    _mm_storeu_si128((__m128i *)w8, _mm_and_si128(fx, _mm_set1_epi32(255)));
+}
+
+#else
+
+static inline int32_t fast_wrap(int32_t i, int32_t n, int repeat)
+{
+    int32_t r = i < 0 ? i + n : (i >= n ? i - n : i);
+    int32_t c = i < 0 ? 0 : (i >= n ? n - 1 : i);
+    int32_t v = repeat ? r : c;
+    return (uint32_t)v < (uint32_t)n ? v : 0;
+}
+
+TEX_INLINE void fast_axis(const uint32_t *s, const int32_t *size, const int32_t *linear,
+                          int repeat, const int32_t *row, int32_t *i0, int32_t *i1,
+                          int32_t *w8)
+{
+    for (int k = 0; k < 4; k++) {
+        int32_t bytes = 4 * (row ? row[k] : 1);
+        float x = repeat ? fract_f(f32(s[k])) : f32(s[k]);
+        float u = clampf(x, -16.0f, 16.0f) * (float)size[k] + 0.0f;
+        int32_t fx = ifloor(u * 256.0f + 0.5f) - 128;
+        int32_t i = linear[k] ? div256(fx) : ifloor(u);
+        i0[k] = fast_wrap(i, size[k], repeat) * bytes;
+        i1[k] = fast_wrap(i + 1, size[k], repeat) * bytes;
+        w8[k] = (int32_t)((uint32_t)fx & 255u);
+    }
+}
+
+#endif
+
+/* Filters level d[pass] of the lanes' picks (the first, or the second of the lanes
+ * that blend two) into out, for lanes < n; lanes that do not blend skip pass 1.  With
+ * one pick for every lane (uniform: lane l uses entry l & 3 of the per-lane arrays,
+ * all alike) the per-lane set-up is 4 lanes long. */
+static void fast_pass(const fast2d *f, fast_batch *b, int n, int uniform, int pass,
+                      uint64_t *out)
+{
+    int n4 = (n + 3) & ~3, mask = uniform ? 3 : ~0;
+    const fast_level *lv[PGL_LANES];
+    for (int l = 0; l < (uniform ? 4 : n4); l++) {
+        const mip_pick *m = &b->m[l < n && !uniform ? l : 0];  /* padding: lane 0 */
+        lv[l] = &f->levels[m->d[pass && m->n == 2 ? 1 : 0]];
+        b->w[l] = lv[l]->width;
+        b->h[l] = lv[l]->height;
+        b->linear[l] = m->linear ? -1 : 0;
+    }
+    int rs = f->wrap_s == PGL_GL_REPEAT, rt = f->wrap_t == PGL_GL_REPEAT;
+    for (int l = 0; l < n4; l += 4) {
+        int k = l & mask;
+        fast_axis(&b->s[l], &b->w[k], &b->linear[k], rs, NULL, &b->x0[l], &b->x1[l],
+                  &b->wx[l]);
+        fast_axis(&b->t[l], &b->h[k], &b->linear[k], rt, &b->w[k], &b->y0[l], &b->y1[l],
+                  &b->wy[l]);
+    }
+    for (int l = 0; l < n; l++) {
+        int k = l & mask;
+        if (pass && b->m[k].n != 2)
+            continue;
+        const fast_level *L = lv[k];
+        if (!b->linear[k]) {
+            out[l] = fast_texel(L, b->x0[l], b->y0[l]);
+            continue;
+        }
+        uint64_t top = lerp4(fast_texel(L, b->x0[l], b->y0[l]),
+                             fast_texel(L, b->x1[l], b->y0[l]), b->wx[l]);
+        uint64_t bottom = lerp4(fast_texel(L, b->x0[l], b->y1[l]),
+                                fast_texel(L, b->x1[l], b->y1[l]), b->wx[l]);
+        out[l] = lerp4(top, bottom, b->wy[l]);
+    }
+}
+
+/* The filtered values of lanes 0..n-1 (R, B, G, A in 16-bit fields) as the floats
+ * v / 255.0f (tex_lane's conversion) in rows d .. d + 3; with SSE2, 4 lanes at a time
+ * (a 16-bit transpose, then divps: the same IEEE division). */
+static inline void fast_store_lane(uint32_t *d, uint64_t v, int l)
+{
+    d[l] = u32((float)(v & 0xFF) / 255.0f);
+    d[PGL_LANES + l] = u32((float)((v >> 32) & 0xFF) / 255.0f);
+    d[2 * PGL_LANES + l] = u32((float)((v >> 16) & 0xFF) / 255.0f);
+    d[3 * PGL_LANES + l] = u32((float)((v >> 48) & 0xFF) / 255.0f);
+}
+
+static void fast_store(uint32_t *d, const uint64_t *v, int n)
+{
+    int l = 0;
+#if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
+    const __m128 k255 = _mm_set1_ps(255.0f);
+    const __m128i zero = _mm_setzero_si128();
+    for (; l + 4 <= n; l += 4) {
+        __m128i x = _mm_loadu_si128((const __m128i *)&v[l]);        /* lanes l, l+1 */
+        __m128i y = _mm_loadu_si128((const __m128i *)&v[l + 2]);    /* lanes l+2, l+3 */
+        __m128i lo = _mm_unpacklo_epi16(x, y), hi = _mm_unpackhi_epi16(x, y);
+        __m128i rb = _mm_unpacklo_epi16(lo, hi), ga = _mm_unpackhi_epi16(lo, hi);
+        __m128i ch[4] = { _mm_unpacklo_epi16(rb, zero), _mm_unpacklo_epi16(ga, zero),
+                          _mm_unpackhi_epi16(rb, zero), _mm_unpackhi_epi16(ga, zero) };
+        for (int c = 0; c < 4; c++)
+            _mm_storeu_ps((float *)&d[c * PGL_LANES + l],
+                          _mm_div_ps(_mm_cvtepi32_ps(ch[c]), k255));
+    }
+#endif
+    for (; l < n; l++)
+        fast_store_lane(d, v[l], l);
+}
+
+/* The implicit LOD of each quad of lanes 0..n-1 (quad_footprint's lambda for a 2D
+ * texture without anisotropy): with SSE2 four quads at a time when the quads are whole
+ * (the same operations: lod_from_derivs' sums, fmax_nan's select, fast_log2's bits). */
+static void fast_quad_lambdas(const pgl_texture *t, const uint32_t *regs, const uint32_t *w,
+                              int n, float *lambda)
+{
+    int nq = (n + 3) / 4, q = 0;
+#if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
+    const uint32_t *c = regs + (size_t)w[4] * PGL_LANES;
+    const __m128 width = _mm_set1_ps((float)t->levels[0].width);
+    const __m128 height = _mm_set1_ps((float)t->levels[0].height);
+    for (; n % 4 == 0 && q + 4 <= nq; q += 4) {
+        __m128 s[4], r[4];           /* after the transpose: lane k of quads q..q+3 */
+        for (int j = 0; j < 4; j++) {
+            s[j] = _mm_castsi128_ps(_mm_loadu_si128((const __m128i *)&c[4 * (q + j)]));
+            r[j] = _mm_castsi128_ps(
+                _mm_loadu_si128((const __m128i *)&c[PGL_LANES + 4 * (q + j)]));
+        }
+        _MM_TRANSPOSE4_PS(s[0], s[1], s[2], s[3]);
+        _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
+        __m128 dx0 = _mm_mul_ps(_mm_sub_ps(s[1], s[0]), width);
+        __m128 dx1 = _mm_mul_ps(_mm_sub_ps(r[1], r[0]), height);
+        __m128 dy0 = _mm_mul_ps(_mm_sub_ps(s[2], s[0]), width);
+        __m128 dy1 = _mm_mul_ps(_mm_sub_ps(r[2], r[0]), height);
+        __m128 zero = _mm_setzero_ps();
+        __m128 xx = _mm_add_ps(_mm_add_ps(zero, _mm_mul_ps(dx0, dx0)), _mm_mul_ps(dx1, dx1));
+        __m128 yy = _mm_add_ps(_mm_add_ps(zero, _mm_mul_ps(dy0, dy0)), _mm_mul_ps(dy1, dy1));
+        __m128 pick = _mm_or_ps(_mm_cmpgt_ps(xx, yy), _mm_cmpunord_ps(yy, yy));
+        __m128i b = _mm_and_si128(_mm_castps_si128(_mm_or_ps(_mm_and_ps(pick, xx),
+                                                             _mm_andnot_ps(pick, yy))),
+                                  _mm_set1_epi32(0x7FFFFFFF));
+        __m128 e = _mm_sub_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(b, 23),
+                                                            _mm_set1_epi32(0xFF))),
+                              _mm_set1_ps(127.0f));
+        __m128 m = _mm_castsi128_ps(_mm_or_si128(_mm_and_si128(b, _mm_set1_epi32(0x7FFFFF)),
+                                                 _mm_set1_epi32(0x3F800000)));
+        _mm_storeu_ps(&lambda[q], _mm_mul_ps(_mm_set1_ps(0.5f),
+                                             _mm_add_ps(e, _mm_sub_ps(m, _mm_set1_ps(1.0f)))));
+    }
+#endif
+    for (; q < nq; q++)
+        lambda[q] = quad_footprint(t, regs, w, 4 * q, n).lambda;
+}
+
+/* tex_lane's UNORM8 2D case for lanes 0..n-1, given their footprints (NULL: an
+ * implicit LOD, computed here per quad). */
+static void fast_run(const pgl_texture *t, const fast2d *f, uint32_t *regs,
+                     const uint32_t *w, int n, const footprint *fp, fast_batch *b)
+{
+    const uint32_t *c = regs + (size_t)w[4] * PGL_LANES;
+    int n4 = (n + 3) & ~3, uniform = 1, blend = 0;
+    b->s = c;                         /* whole quads (fragments): the rows themselves */
+    b->t = c + PGL_LANES;
+    if (n4 != n) {                    /* a partial quad repeats lane 0 */
+        for (int l = 0; l < n4; l++) {
+            b->st[0][l] = c[l < n ? l : 0];
+            b->st[1][l] = c[PGL_LANES + (l < n ? l : 0)];
+        }
+        b->s = b->st[0];
+        b->t = b->st[1];
+    }
+    float quad[PGL_LANES / 4];
+    if (!fp)
+        fast_quad_lambdas(t, regs, w, n, quad);
+    float lambda = clampf(fp ? fp[0].lambda : quad[0], t->min_lod, t->max_lod);
+    mip_pick m = pick_levels(t, lambda);
+    const mip_pick m0 = m;
+    for (int l = 0; l < n; l++) {     /* a quad's lanes share a LOD: one pick per quad */
+        if (l > 0 && (fp || (l & 3) == 0)) {
+            float next = clampf(fp ? fp[l].lambda : quad[l >> 2], t->min_lod, t->max_lod);
+            if (u32(next) != u32(lambda)) {
+                lambda = next;
+                m = pick_levels(t, lambda);
+                uniform &= m.d[0] == m0.d[0] && m.d[1] == m0.d[1] && m.n == m0.n
+                           && m.linear == m0.linear && m.w8 == m0.w8;
+            }
+        }
+        blend |= m.n == 2;
+        b->m[l] = m;                  /* stores only: no copy through memory */
+    }
+    fast_pass(f, b, n, uniform, 0, b->v);
+    if (blend) {
+        fast_pass(f, b, n, uniform, 1, b->v2);
+        for (int l = 0; l < n; l++) {
+            const mip_pick *m = &b->m[uniform ? 0 : l];
+            if (m->n == 2)
+                b->v[l] = lerp4(b->v[l], b->v2[l], m->w8);
+        }
+    }
+    fast_store(regs + (size_t)w[1] * PGL_LANES, b->v, n);
+}
+
 static void run_tex(const pgl_program *p, uint32_t *regs, const uint32_t *w, int n)
 {
     const pgl_texture *t = tex_of(p, w);
-    uint32_t mode = w[3] & PGL_TEX_LOD_MASK;
-    const uint32_t *e = regs + (size_t)w[5] * PGL_LANES;
-    for (int q0 = 0; q0 < n; q0 += 4) {
-        int end = q0 + 4 < n ? q0 + 4 : n;
-        if (!usable(t)) {
-            for (int l = q0; l < end; l++)
-                store_incomplete(regs, w, l);
-            continue;
-        }
-        footprint quad = { 0.0f, 1, { 0.0f, 0.0f } }, fp[4];
-        if (mode == PGL_TEX_LOD_IMPLICIT || mode == PGL_TEX_LOD_BIAS)
-            quad = quad_footprint(t, regs, w, q0, n);
-        for (int l = q0; l < end; l++) {
-            fp[l - q0] = quad;
-            if (mode == PGL_TEX_LOD_EXPLICIT)
-                fp[l - q0].lambda = f32(e[l]);
-            else if (mode == PGL_TEX_LOD_GRAD)
-                fp[l - q0] = grad_footprint(t, regs, w, l);
-            else if (mode == PGL_TEX_LOD_BIAS)   /* ES 3.0 §3.8.10.4: bias clamped */
-                fp[l - q0].lambda = quad.lambda + clampf(f32(e[l]),
-                                                         -(float)PGL_MAX_TEXTURE_LOD_BIAS,
-                                                         (float)PGL_MAX_TEXTURE_LOD_BIAS);
-        }
-        /* every footprint first: the result rows may be the coordinate rows the quad's
-           footprint reads */
-        for (int l = q0; l < end; l++)
-            tex_lane(t, regs, w, l, &fp[l - q0]);
+    if (n <= 0 || n > PGL_LANES)       /* pgl_vm_run's bounds: the arrays below */
+        return;
+    if (!usable(t)) {
+        for (int l = 0; l < n; l++)
+            store_incomplete(regs, w, l);
+        return;
     }
+    /* every footprint first: the result rows may be the coordinate rows the quads'
+       footprints read (the fast path reads every lane before it stores one) */
+    fast2d f;
+    int fast = fast2d_init(t, w[3], &f);
+    footprint fp[PGL_LANES];
+    if (!fast || (w[3] & PGL_TEX_LOD_MASK) != PGL_TEX_LOD_IMPLICIT)
+        for (int q0 = 0; q0 < n; q0 += 4)
+            quad_footprints(t, regs, w, q0, q0 + 4 < n ? q0 + 4 : n, n, &fp[q0]);
+    if (fast) {
+        fast_batch b;
+        fast_run(t, &f, regs, w, n,
+                 (w[3] & PGL_TEX_LOD_MASK) == PGL_TEX_LOD_IMPLICIT ? NULL : fp, &b);
+        return;
+    }
+    for (int l = 0; l < n; l++)
+        tex_lane(t, regs, w, l, &fp[l]);
 }
 
 /* texelFetch (GLSL ES 3.00 §8.8): integer coordinates of level `lod` (relative to the

@@ -213,10 +213,24 @@ def test_implicit_trilinear_matches_llvmpipe(rho, expect):
 
 
 def test_trilinear_unorm8_lod_fraction_has_8_bits():
-    table, keep = texture(T2D, mip_chain(16), min_filter=GL.LINEAR_MIPMAP_LINEAR)
+    # min and mag image filters alike: llvmpipe's 8-bit path even with a per-lane LOD
+    table, keep = texture(T2D, mip_chain(16), min_filter=GL.LINEAR_MIPMAP_LINEAR,
+                          mag_filter=GL.LINEAR)
     out = sample(table, T2D, [[0.3] * 4, [0.3] * 4], EXPLICIT, [[1.25, 1.5, 1.999, 2.0]])
     # levels 1, 2 hold 20, 30: 20 + (10 * floor(frac * 256) + 128) >> 8
     assert np.round(out[:, 0] * 255).astype(int).tolist() == [23, 25, 30, 30]
+
+
+def test_per_lane_lod_with_unlike_image_filters_blends_in_float():
+    # LINEAR_MIPMAP_LINEAR + NEAREST with an explicit LOD: llvmpipe gives every lane its
+    # own LOD, which its 8-bit path cannot take with min != mag image filters, so it
+    # filters in float (lp_build_sample_soa_code's use_aos); so does pygl
+    table, keep = texture(T2D, mip_chain(16), min_filter=GL.LINEAR_MIPMAP_LINEAR)
+    lods = np.float32([1.25, 1.5, 1.999, 2.0])
+    out = sample(table, T2D, [[0.3] * 4, [0.3] * 4], EXPLICIT, [lods.tolist()])
+    frac = lods - np.floor(lods)                         # levels 1, 2 hold 20, 30
+    expect = np.where(lods < 2, np.float32(20) + frac * np.float32(10), np.float32(30))
+    assert out[:, 0].tolist() == (expect.astype(np.float32) / np.float32(255)).tolist()
 
 
 def test_bias_and_min_max_lod():
