@@ -226,14 +226,12 @@ register("texture_lod_texturelod_levels", _lod_values_case(
     _FS_LOD, "u_lod", [0, 1, 2, 3, 4, 5, 6, 9], "NEAREST_MIPMAP_NEAREST"), size=(64, 16))
 register("texture_lod_texturelod_fractions", _lod_values_case(
     _FS_LOD, "u_lod", [-1, 0.25, 0.5, 1.75, 2.5, 3.125, 4.9, 5.5], "LINEAR_MIPMAP_LINEAR"),
-    size=(64, 16), tol=1, why=_LINEAR)
+    size=(64, 16))
 register("texture_lod_bias", _lod_values_case(
     _FS_BIAS, "u_bias", [-2, 0, 1, 2, 3, 4, 5, 8], "NEAREST_MIPMAP_NEAREST"), size=(64, 16))
 register("texture_lod_bias_fractional", _lod_values_case(
     _FS_BIAS, "u_bias", [0.3, 0.7, 1.2, 1.6, 2.4, 2.8, 3.5, 4.1], "LINEAR_MIPMAP_LINEAR"),
-    size=(64, 16), tol=2, why=_LINEAR + "; with a bias the 8-bit LOD fraction of "
-    "lambda + bias differs from llvmpipe's by one unit at some pixels, and the two "
-    "level filters each round: within 2/255")
+    size=(64, 16))
 
 
 def _lod_params_case(min_f, **params):
@@ -279,8 +277,7 @@ register("texture_generate_mipmap_npot", _generate_mipmap_case(12, 10, levels=2)
          size=(16, 16),
          seeded=True, tol=1, why=_GEN_MIP)
 register("texture_generate_mipmap_trilinear", _generate_mipmap_case(
-    32, 8, "LINEAR_MIPMAP_LINEAR"), size=(64, 16), seeded=True, tol=1,
-    why=_GEN_MIP + "; " + _LINEAR)
+    32, 8, "LINEAR_MIPMAP_LINEAR"), size=(64, 16), seeded=True)
 
 # -- cube maps -------------------------------------------------------------------------
 

@@ -289,12 +289,9 @@ class ReadbackMixin:
         a pair the buffer does not allow, or a multisampled framebuffer object (ES 3.0
         §4.3.2: SAMPLE_BUFFERS > 0; the antialiased drawing buffer is resolved, WebGL)
         -> INVALID_OPERATION."""
-        fb = self._framebuffer(GL.READ_FRAMEBUFFER)
-        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
-            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
-        fmt = fb.read_format()
-        if fb.read_surface() is None or fmt is None:
-            return self._error(GL.INVALID_OPERATION)
+        fb, fmt = self._read_image()
+        if fmt is None:
+            return None
         if (format, type) not in allowed_read_pairs(fmt, self._webgl2):
             return self._error(GL.INVALID_OPERATION)
         if not fb.is_default and fb.samples > 1:
@@ -323,13 +320,20 @@ class ReadbackMixin:
         """(format, type) for getParameter(IMPLEMENTATION_COLOR_READ_FORMAT/TYPE) of
         the READ framebuffer, or None after the error Chrome gives: an incomplete
         framebuffer INVALID_FRAMEBUFFER_OPERATION, no read image INVALID_OPERATION."""
+        fmt = self._read_image()[1]
+        return None if fmt is None else implementation_read_pair(fmt, self._webgl2)
+
+    def _read_image(self):
+        """(READ framebuffer, Format of its read image), or (fb, None) after the error:
+        an incomplete framebuffer INVALID_FRAMEBUFFER_OPERATION, READ_BUFFER NONE (no
+        read image) INVALID_OPERATION."""
         fb = self._framebuffer(GL.READ_FRAMEBUFFER)
         if fb.status() != GL.FRAMEBUFFER_COMPLETE:
-            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
+            return fb, self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
         fmt = fb.read_format()
         if fb.read_surface() is None or fmt is None:
-            return self._error(GL.INVALID_OPERATION)
-        return implementation_read_pair(fmt, self._webgl2)
+            return fb, self._error(GL.INVALID_OPERATION)
+        return fb, fmt
 
     def _implementation_read_format(self):
         pair = self._implementation_read_pair()
