@@ -11,14 +11,17 @@ from pygl.glsl import compile_shader
 from webgl_scene import QUAD, context, pixels
 
 DERIV_HINT = 0x8B8B
-EXT_1 = ["EXT_texture_filter_anisotropic", "OES_element_index_uint",
-         "OES_standard_derivatives", "OES_texture_float", "OES_texture_float_linear",
-         "OES_texture_half_float", "OES_texture_half_float_linear",
-         "OES_vertex_array_object", "WEBGL_depth_texture"]
-EXT_2 = ["EXT_texture_filter_anisotropic", "OES_texture_float_linear"]
-# offered once the context has the renderbuffer code that gates them
-COLOR_1 = ["EXT_color_buffer_half_float", "WEBGL_color_buffer_float"]
-COLOR_2 = ["EXT_color_buffer_float", "EXT_color_buffer_half_float"]
+EXT_1 = ["ANGLE_instanced_arrays", "EXT_blend_minmax", "EXT_frag_depth",
+         "EXT_shader_texture_lod", "EXT_texture_filter_anisotropic",
+         "OES_element_index_uint", "OES_fbo_render_mipmap", "OES_standard_derivatives",
+         "OES_texture_float", "OES_texture_float_linear", "OES_texture_half_float",
+         "OES_texture_half_float_linear", "OES_vertex_array_object", "WEBGL_depth_texture",
+         "WEBGL_draw_buffers", "WEBGL_lose_context"]
+EXT_2 = ["EXT_texture_filter_anisotropic", "OES_texture_float_linear", "WEBGL_lose_context"]
+# offered once the context has the renderbuffer code that gates them (float color
+# buffers, and blending into them)
+COLOR_1 = ["EXT_color_buffer_half_float", "EXT_float_blend", "WEBGL_color_buffer_float"]
+COLOR_2 = ["EXT_color_buffer_float", "EXT_color_buffer_half_float", "EXT_float_blend"]
 DERIV = "GL_OES_standard_derivatives"
 
 
@@ -104,7 +107,10 @@ def test_webgl2_core_extensions_are_not_offered_but_enabled():
                  "OES_vertex_array_object", "WEBGL_depth_texture", "OES_texture_float"):
         assert gl.getExtension(name) is None
     for name in ("OES_standard_derivatives", "OES_element_index_uint",
-                 "OES_vertex_array_object", "WEBGL_depth_texture"):
+                 "OES_vertex_array_object", "WEBGL_depth_texture", "ANGLE_instanced_arrays",
+                 "EXT_blend_minmax", "EXT_frag_depth", "EXT_shader_texture_lod",
+                 "OES_fbo_render_mipmap", "WEBGL_draw_buffers"):
+        assert gl.getExtension(name) is None
         assert gl._extension_enabled(name)
     assert not gl._extension_enabled("OES_texture_float")
 

@@ -17,7 +17,7 @@ LIMITS = {
     "gl_MaxVertexTextureImageUnits": 16,
     "gl_MaxCombinedTextureImageUnits": 32,
     "gl_MaxTextureImageUnits": 16,
-    "gl_MaxDrawBuffers": 8,           # 3.00; a 1.00 shader sees 1 (no WEBGL_draw_buffers)
+    "gl_MaxDrawBuffers": 8,           # 3.00, 1.00 where GL_EXT_draw_buffers is; else 1
     "gl_MinProgramTexelOffset": -8,
     "gl_MaxProgramTexelOffset": 7,
 }
@@ -35,14 +35,26 @@ VEC4 = Type("float", 4)
 VEC2 = Type("float", 2)
 
 
-def builtin_variables(version, stage):
+# The GLSL ES 1.00 extensions of the WebGL 1 extensions (their ES 2.0 specifications),
+# all fragment-shader only: WEBGL_draw_buffers, EXT_frag_depth, EXT_shader_texture_lod.
+DRAW_BUFFERS = "GL_EXT_draw_buffers"
+FRAG_DEPTH = "GL_EXT_frag_depth"
+TEXTURE_LOD = "GL_EXT_shader_texture_lod"
+
+
+def builtin_variables(version, stage, enabled=frozenset(), available=frozenset()):
     """name -> (Type, access) with access "in" (read-only), "out" (writable output,
-    readable too) or "const" (with value in the third slot)."""
+    readable too) or "const" (with value in the third slot).  enabled: the GLSL
+    extensions the (1.00) shader enabled; available: those it could enable."""
     out = {}
     consts = _CONSTS_100 if version == 100 else _CONSTS_300
+    # WEBGL_draw_buffers: gl_MaxDrawBuffers is MAX_DRAW_BUFFERS_WEBGL wherever the
+    # extension is on in the context, directive or not; gl_FragData has that many
+    # elements where the shader enables GL_EXT_draw_buffers
+    max_draw = LIMITS["gl_MaxDrawBuffers"]
     for name in consts:
         value = LIMITS[name]
-        if name == "gl_MaxDrawBuffers" and version == 100:
+        if name == "gl_MaxDrawBuffers" and version == 100 and DRAW_BUFFERS not in available:
             value = 1
         out[name] = (INT, "const", value)
     if stage == "vertex":
@@ -57,7 +69,10 @@ def builtin_variables(version, stage):
         out["gl_PointCoord"] = (VEC2, "in", None)
         if version == 100:
             out["gl_FragColor"] = (VEC4, "out", None)
-            out["gl_FragData"] = (VEC4.with_array(1), "out", None)
+            out["gl_FragData"] = (VEC4.with_array(max_draw if DRAW_BUFFERS in enabled
+                                                  else 1), "out", None)
+            if FRAG_DEPTH in enabled:    # EXT_frag_depth: the linker's gl_FragDepth
+                out["gl_FragDepthEXT"] = (FLOAT, "out", None)
         else:
             out["gl_FragDepth"] = (FLOAT, "out", None)
     return out
@@ -101,13 +116,16 @@ _PLACEHOLDERS = {"T": ("float", 1), "I": ("int", 1), "U": ("uint", 1), "B": ("bo
 
 
 class BuiltinFunction:
-    __slots__ = ("name", "ret", "params", "out_params", "version", "stage", "last_version")
+    __slots__ = ("name", "ret", "params", "out_params", "version", "stage", "last_version",
+                 "extension")
 
-    def __init__(self, name, ret, params, out_params, version, stage, last_version=300):
+    def __init__(self, name, ret, params, out_params, version, stage, last_version=300,
+                 extension=None):
         self.name, self.ret, self.params = name, ret, params
         self.out_params = out_params      # indices of `out` parameters
         self.version, self.stage = version, stage
         self.last_version = last_version  # 1.00's texture2D & co. are gone in 3.00
+        self.extension = extension        # the GLSL extension that adds it, if any
 
     builtin = True
 
@@ -149,11 +167,11 @@ def _matrix_functions():
     return out
 
 
-def _tex(out, name, ret, params, version, stage=None, bias=False, last=300):
+def _tex(out, name, ret, params, version, stage=None, bias=False, last=300, ext=None):
     """One lookup signature, plus its `[, float bias]` form (fragment shaders only:
     GLSL ES 1.00 §8.7, 3.00 §8.8)."""
     types = [TYPE_NAMES[p] for p in params]
-    out.append(BuiltinFunction(name, TYPE_NAMES[ret], types, (), version, stage, last))
+    out.append(BuiltinFunction(name, TYPE_NAMES[ret], types, (), version, stage, last, ext))
     if bias:
         out.append(BuiltinFunction(name, TYPE_NAMES[ret], types + [FLOAT], (), version,
                                    "fragment", last))
@@ -170,6 +188,16 @@ def _texture_functions_100():
     _tex(out, "textureCube", "vec4", ["samplerCube", "vec3"], 100, bias=True, last=100)
     _tex(out, "textureCubeLod", "vec4", ["samplerCube", "vec3", "float"], 100, "vertex",
          last=100)
+    # EXT_shader_texture_lod: explicit LOD and gradients in fragment shaders
+    for name, params in (("texture2DLodEXT", ["sampler2D", "vec2", "float"]),
+                         ("texture2DProjLodEXT", ["sampler2D", "vec3", "float"]),
+                         ("texture2DProjLodEXT", ["sampler2D", "vec4", "float"]),
+                         ("textureCubeLodEXT", ["samplerCube", "vec3", "float"]),
+                         ("texture2DGradEXT", ["sampler2D", "vec2", "vec2", "vec2"]),
+                         ("texture2DProjGradEXT", ["sampler2D", "vec3", "vec2", "vec2"]),
+                         ("texture2DProjGradEXT", ["sampler2D", "vec4", "vec2", "vec2"]),
+                         ("textureCubeGradEXT", ["samplerCube", "vec3", "vec3", "vec3"])):
+        _tex(out, name, "vec4", params, 100, "fragment", last=100, ext=TEXTURE_LOD)
     return out
 
 
@@ -244,10 +272,19 @@ DERIVATIVES = "GL_OES_standard_derivatives"
 DERIVATIVE_FUNCTIONS = frozenset(("dFdx", "dFdy", "fwidth"))
 
 
-def builtin_functions(version, stage, derivatives=False):
-    """name -> [BuiltinFunction] visible to a shader of this version and stage."""
+def function_extension(f):
+    """The GLSL extension that gives a 1.00 shader built-in function f, or None."""
+    return DERIVATIVES if f.name in DERIVATIVE_FUNCTIONS else f.extension
+
+
+def builtin_functions(version, stage, extensions=frozenset()):
+    """name -> [BuiltinFunction] visible to a shader of this version and stage, with
+    the GLSL extensions it enabled."""
+    derivatives = DERIVATIVES in extensions
     table = {}
     for f in _FUNCTIONS:
+        if f.extension is not None and f.extension not in extensions:
+            continue
         if f.version > version:
             if not (derivatives and f.name in DERIVATIVE_FUNCTIONS):
                 continue

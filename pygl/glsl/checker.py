@@ -8,7 +8,7 @@ Expressions are checked by the ExpressionChecker mixin (check_expr.py).  The res
 a Unit (symbols.py), the checked program lower.py consumes.
 """
 from . import ast
-from .builtins import DERIVATIVE_FUNCTIONS, DERIVATIVES, builtin_functions, builtin_variables
+from .builtins import DRAW_BUFFERS, builtin_functions, builtin_variables, function_extension
 from .check_expr import ExpressionChecker
 from .symbols import Func, TypeSym, Unit, Var
 from .types import BOOL, FLOAT, INT, TYPE_NAMES, TYPES_300, UINT, VOID, StructDef, Type
@@ -28,13 +28,24 @@ class Checker(ExpressionChecker):
         self.diag, self.version, self.stage = diag, version, stage
         self.unit = Unit(version, stage)
         self.extensions = extensions or {}
-        # the extension's functions exist while it is enabled (GLSL ES 1.00 §3.4); with
-        # 'warn' every use of one is a warning.  3.00 has them built in.
-        derivs_as = self.extensions.get(DERIVATIVES) if version == 100 else None
-        derivs = stage == "fragment" and derivs_as in ("enable", "require", "warn")
-        self.warn_on_use = DERIVATIVE_FUNCTIONS if derivs and derivs_as == "warn" \
-            else frozenset()
-        self.builtin_funcs = builtin_functions(version, stage, derivs)
+        # An extension's functions and variables exist while it is enabled (GLSL ES 1.00
+        # §3.4); with 'warn' every use of one of its functions is a warning.  Every
+        # extension a WebGL context offers to 1.00 shaders is for fragment shaders
+        # (3.00 has what they add built in).
+        on = frozenset(n for n, b in self.extensions.items()
+                       if b in ("enable", "require", "warn")) \
+            if version == 100 and stage == "fragment" else frozenset()
+        # EXT_draw_buffers, as ANGLE applies it: where a 1.00 shader could enable
+        # GL_EXT_draw_buffers (a WebGL 1 context with WEBGL_draw_buffers) and does not,
+        # gl_FragColor writes draw buffer 0 only; elsewhere it goes to every draw buffer
+        # (the linker's frag_color_broadcast)
+        self.unit.frag_color_to_all = DRAW_BUFFERS in on or \
+            DRAW_BUFFERS not in self.extensions
+        self.builtin_funcs = builtin_functions(version, stage, on)
+        warned = {n for n in on if self.extensions[n] == "warn"}
+        self.warn_on_use = {f.name: function_extension(f)
+                            for fs in self.builtin_funcs.values() for f in fs
+                            if function_extension(f) in warned}
         self.scopes = [{}]
         self.precision = [{"int": "mediump" if stage == "fragment" else "highp",
                            "float": None if stage == "fragment" else "highp",
@@ -46,7 +57,8 @@ class Checker(ExpressionChecker):
         self.block_names = set()    # uniform block names (nothing else may take them)
         self.block_row_major = False  # set by `layout(row_major) uniform;` (§4.3.8.3)
         self.block_base = None      # the Ident a member selection applies to (check_expr)
-        for name, (t, access, value) in builtin_variables(version, stage).items():
+        variables = builtin_variables(version, stage, on, frozenset(self.extensions))
+        for name, (t, access, value) in variables.items():
             kind = {"in": "builtin_in", "out": "builtin_out", "const": "builtin_const"}[access]
             v = Var(name, t, kind, 0, "highp")
             if value is not None:
@@ -67,7 +79,7 @@ class Checker(ExpressionChecker):
 
     def bind_call(self, e, f, arg_types):
         if f.builtin and f.name in self.warn_on_use:
-            self.warning(e.line, DERIVATIVES, "extension is being used")   # as ANGLE
+            self.warning(e.line, self.warn_on_use[f.name], "extension is being used")  # ANGLE
         return super().bind_call(e, f, arg_types)
 
     # ---- diagnostics ---------------------------------------------------------------

@@ -18,6 +18,9 @@ MAX_VARYING_WORDS = 128
 # MAX_VERTEX_UNIFORM_BLOCKS = MAX_FRAGMENT_UNIFORM_BLOCKS (webgl/context.py)
 MAX_STAGE_BLOCKS = 12
 DEPTH_RANGE = "gl_DepthRange"
+# The fragment depth output: 3.00's gl_FragDepth, or EXT_frag_depth's gl_FragDepthEXT
+# in 1.00 (the same output: the extension's ES 2.0 specification)
+FRAG_DEPTH, FRAG_DEPTH_EXT = ("gl", "gl_FragDepth"), ("gl", "gl_FragDepthEXT")
 
 
 class LinkError(Exception):
@@ -201,7 +204,7 @@ def _frag_outputs(funit, fir):
         _fail("fragment outputs overlap in location")
     if any(loc >= MAX_DRAW_BUFFERS for loc in locs):
         _fail("fragment output location exceeds MAX_DRAW_BUFFERS")
-    return outs, has_color
+    return outs, has_color and funit.frag_color_to_all
 
 
 class _Layout:
@@ -303,7 +306,7 @@ def _link(vs, fs, bindings):
 
     # fragment stage first: what it reads decides which vertex outputs stay alive
     f_live = [r for _, regs, _, _, _ in outputs for r in regs]
-    for key in (("gl", "gl_FragDepth"), ("gl", "discard")):
+    for key in (FRAG_DEPTH, FRAG_DEPTH_EXT, ("gl", "discard")):
         f_live += fir.outputs.get(key, [])
     fcode = optimize(fir.code, fir.groups, f_live)
     discard = fir.outputs.get(("gl", "discard"), [None])[0]
@@ -405,8 +408,9 @@ def _place_fragment(prog, fir, fcode, f_used, outputs, varyings, uoffsets, disca
         first = lay.block(regs, 4)
         prog.outputs.append(FragmentOutput(location=loc, regs_first=first, base_type=base,
                                            components=comps, name=name))
-    if ("gl", "gl_FragDepth") in fir.outputs:
-        prog.frag_depth_reg = lay.block(fir.outputs[("gl", "gl_FragDepth")], 1)
+    depth = fir.outputs.get(FRAG_DEPTH) or fir.outputs.get(FRAG_DEPTH_EXT)
+    if depth:
+        prog.frag_depth_reg = lay.block(depth, 1)
     if discard is not None:
         prog.discard_reg = lay.block([discard], 1)
     prog.fs, mapping = emit.encode(fcode, fir.groups, lay.fixed, lay.n, uoffsets)

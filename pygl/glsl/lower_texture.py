@@ -13,10 +13,13 @@ from .lower_builtins import Unsupported
 
 _TARGETS = {"2D": lib.PGL_TEX_2D, "Cube": lib.PGL_TEX_CUBE, "3D": lib.PGL_TEX_3D,
             "2DArray": lib.PGL_TEX_2D_ARRAY}
-# GLSL ES 1.00 names -> the 3.00 function they are
+# GLSL ES 1.00 names (EXT_shader_texture_lod's included) -> the 3.00 function they are
 _NAMES_100 = {"texture2D": "texture", "texture2DProj": "textureProj",
               "texture2DLod": "textureLod", "texture2DProjLod": "textureProjLod",
-              "textureCube": "texture", "textureCubeLod": "textureLod"}
+              "textureCube": "texture", "textureCubeLod": "textureLod",
+              "texture2DLodEXT": "textureLod", "texture2DProjLodEXT": "textureProjLod",
+              "textureCubeLodEXT": "textureLod", "texture2DGradEXT": "textureGrad",
+              "texture2DProjGradEXT": "textureProjGrad", "textureCubeGradEXT": "textureGrad"}
 
 
 def sampler_kind(t):

@@ -240,7 +240,8 @@ class _Preprocessor:
         self.seen_text = False      # a non-preprocessor token so far (skipped ones count)
         self.line_queue = deque()
         self.eof = None
-        self.extensions = {}
+        # GLSL ES §3.4: the compiler starts as if `#extension all : disable` was given
+        self.extensions = dict.fromkeys(self.supported, "disable")
         self.pragmas = []
         self.expanded = 0
         self.arg_nesting = 0

@@ -81,7 +81,8 @@ def _draw_cache(ex):
             c.attrib_regs[a.location + i] = (reg, a.base_type)
     for loc in range(lib.PGL_MAX_ATTRIBS):
         t.attribs[loc].reg = c.attrib_regs.get(loc, (-1,))[0]
-    # Draw buffer i takes fragment output i; gl_FragColor goes to every draw buffer.
+    # Draw buffer i takes fragment output i; gl_FragColor goes to every draw buffer
+    # where it broadcasts (the linker says where), else to draw buffer 0.
     # Which draw buffers have a surface is the framebuffer's business (the default
     # framebuffer has one, BACK = draw buffer 0).
     outputs = {o.location: o for o in L.outputs}
@@ -150,7 +151,7 @@ class DrawMixin:
             # WebGL 2.0 §5 "Active Uniform Block Backing": an active block needs a
             # buffer at its binding whose range holds UNIFORM_BLOCK_DATA_SIZE bytes
             return self._error(GL.INVALID_OPERATION)
-        if not self._outputs_match(cache, fb):
+        if not self._outputs_match(cache, fb) or not self._float_blend_ok(fb):
             return self._error(GL.INVALID_OPERATION)
         if self._feedback_loop(ex, fb):
             return self._error(GL.INVALID_OPERATION)
@@ -162,19 +163,31 @@ class DrawMixin:
         formats, int, uint); a draw buffer of a framebuffer object with an image but
         no output is an error too, unless the color mask is all false (and, as the
         conformance suite's draw-buffers.html has it, unless RASTERIZER_DISCARD is
-        on: nothing reaches the buffers)."""
+        on: nothing reaches the buffers).  WebGL 1 (WEBGL_draw_buffers) has that rule
+        for a shader whose gl_FragColor does not broadcast; a WebGL 1 shader that
+        writes no color leaves the buffers untouched."""
         masked = not any(self._state.color_mask) or \
             self._state.caps.get(GL.RASTERIZER_DISCARD, False)
+        strict = self._webgl2 or cache.output0 is not None
         for i, o in enumerate(cache.outputs):
             fmt = fb.draw_format(i)
             if fmt is None:
                 continue
             if o is None:
-                if self._webgl2 and not fb.is_default and not masked:
+                if strict and not fb.is_default and not masked:
                     return False
             elif o.base_type != component_class(fmt):
                 return False
         return True
+
+    def _float_blend_ok(self, fb):
+        """EXT_float_blend (WebGL 1 and 2 alike): with blending on, a
+        draw buffer of a 32-bit float format makes a draw INVALID_OPERATION unless the
+        extension is enabled (16-bit float buffers blend without it)."""
+        if not self._state.caps[GL.BLEND] or self._extension_enabled("EXT_float_blend"):
+            return True
+        return not any(f is not None and f.kind == "float" and f.bits == "32"
+                       for f in map(fb.draw_format, range(lib.PGL_MAX_DRAW_BUFFERS)))
 
     def _feedback_loop(self, ex, fb):
         """Feedback loops (WebGL 1.0 §6.26, ES 3.0 §4.4.3): a texture image attached
@@ -256,7 +269,14 @@ class DrawMixin:
                 return False
         return True
 
-    def _draw_arrays(self, mode, first, count, instances):
+    def _zero_divisor_ok(self, cache, angle):
+        """ANGLE_instanced_arrays (what ANGLE validates for its instanced draws, for
+        Direct3D 9's sake): some attribute location the program consumes must have
+        divisor 0, else INVALID_OPERATION.  `angle` is False for the other draws."""
+        return not angle or any(self._vao.attribs[loc].divisor == 0
+                                for loc in cache.attrib_regs)
+
+    def _draw_arrays(self, mode, first, count, instances, angle=False):
         mode, first = args.uint32(mode), args.int32(first)
         count, instances = args.int32(count), args.int32(instances)
         if mode not in MODES:
@@ -266,6 +286,8 @@ class DrawMixin:
         ex = self._draw_program()
         if ex is None:
             return
+        if not self._zero_divisor_ok(ex.draw_cache, angle):
+            return self._error(GL.INVALID_OPERATION)
         if count == 0 or instances == 0:
             self._last_stats = ffi.new("pgl_stats *")
             return
@@ -273,7 +295,7 @@ class DrawMixin:
             return self._error(GL.INVALID_OPERATION)
         self._run_draw(ex, mode, first, count, instances, 0, None)
 
-    def _draw_elements(self, mode, count, type, offset, instances):
+    def _draw_elements(self, mode, count, type, offset, instances, angle=False):
         mode, count, type = args.uint32(mode), args.int32(count), args.uint32(type)
         offset, instances = args.int64(offset), args.int32(instances)
         if mode not in MODES:
@@ -291,7 +313,7 @@ class DrawMixin:
         if ex is None:
             return
         eb = self._vao.element_buffer
-        if eb is None:
+        if eb is None or not self._zero_divisor_ok(ex.draw_cache, angle):
             return self._error(GL.INVALID_OPERATION)
         if count == 0 or instances == 0:
             self._last_stats = ffi.new("pgl_stats *")

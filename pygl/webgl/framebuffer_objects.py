@@ -185,12 +185,12 @@ class WebGLFramebuffer(WebGLObject):
             s = self._attachments.get(GL.STENCIL_ATTACHMENT)
             if d is not None and s is not None and not d.same_image(s):
                 return GL.FRAMEBUFFER_UNSUPPORTED
-            # WebGL 2.0 §5.34: one image at two color attachment points
-            colors = [a for p, a in atts if p in COLOR_POINTS]
-            if any(a.same_image(b) for i, a in enumerate(colors) for b in colors[i + 1:]):
-                return GL.FRAMEBUFFER_UNSUPPORTED
         elif sum(p in self._attachments for p in DS_POINTS) > 1:
             return GL.FRAMEBUFFER_UNSUPPORTED       # WebGL 1.0 §6.6
+        # WebGL 2.0 §5.34 (and WEBGL_draw_buffers): one image at two color points
+        colors = [a for p, a in atts if p in COLOR_POINTS]
+        if any(a.same_image(b) for i, a in enumerate(colors) for b in colors[i + 1:]):
+            return GL.FRAMEBUFFER_UNSUPPORTED
         return GL.FRAMEBUFFER_COMPLETE
 
     def _attachment_complete(self, point, att):
@@ -372,7 +372,10 @@ class FramebufferObjectMixin:
         return fbo, points
 
     def _attachment_points(self, attachment):
-        if attachment in COLOR_POINTS[:MAX_COLOR_ATTACHMENTS if self._webgl2 else 1]:
+        # WebGL 1 has COLOR_ATTACHMENT0 only, WEBGL_draw_buffers adds 1..7 (in WebGL 1,
+        # past MAX_COLOR_ATTACHMENTS_WEBGL is INVALID_ENUM, as Chrome has it)
+        many = self._webgl2 or self._extension_enabled("WEBGL_draw_buffers")
+        if attachment in COLOR_POINTS[:MAX_COLOR_ATTACHMENTS if many else 1]:
             return (attachment,)
         if attachment in (GL.DEPTH_ATTACHMENT, GL.STENCIL_ATTACHMENT):
             return (attachment,)
@@ -406,8 +409,10 @@ class FramebufferObjectMixin:
         want = GL.TEXTURE_2D if textarget == GL.TEXTURE_2D else GL.TEXTURE_CUBE_MAP
         if tex._target != want:
             return self._error(GL.INVALID_OPERATION)
-        # WebGL 1.0 §6.6: level 0 only; ES 3.0 §4.4.2.4: 0..log2(max size)
-        if level < 0 or level > (MAX_LEVEL_2D if self._webgl2 else 0):
+        # WebGL 1.0 §6.6: level 0 only, unless OES_fbo_render_mipmap (core in WebGL 2,
+        # CORE_2); ES 3.0 §4.4.2.4: 0..log2(max size)
+        if level < 0 or level > (MAX_LEVEL_2D if self._extension_enabled(
+                "OES_fbo_render_mipmap") else 0):
             return self._error(GL.INVALID_VALUE)
         face = CUBE_FACES.index(textarget) if textarget in CUBE_FACES else 0
         self._set_attachment(*bound, lambda: Attachment(tex, level, face))
@@ -429,6 +434,33 @@ class FramebufferObjectMixin:
         if not rb._bound_once:       # a name never bound is not a renderbuffer yet
             return self._error(GL.INVALID_OPERATION)
         self._set_attachment(*bound, lambda: Attachment(rb))
+
+    # ---------------------------------------------------------- draw buffers --
+    def _set_draw_buffers(self, bufs):
+        """ES 3.0 §4.2.1: the default framebuffer takes [BACK] or [NONE]; a framebuffer
+        object COLOR_ATTACHMENTi at position i, or NONE."""
+        if len(bufs) > MAX_DRAW_BUFFERS:
+            return self._error(GL.INVALID_VALUE)
+        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
+        for i, b in enumerate(bufs):
+            if b not in COLOR_ENUMS and b not in (GL.NONE, GL.BACK):
+                return self._error(GL.INVALID_ENUM)
+            if fb.is_default:
+                ok = len(bufs) == 1 and b in (GL.BACK, GL.NONE)
+            else:
+                ok = b == GL.NONE or b == GL.COLOR_ATTACHMENT0 + i
+            if not ok:
+                return self._error(GL.INVALID_OPERATION)
+        fb._draw_buffers[:] = bufs + [GL.NONE] * (MAX_DRAW_BUFFERS - len(bufs))
+
+    def _draw_buffers_webgl(self, buffers):
+        """WEBGL_draw_buffers' drawBuffersWEBGL (EXT_draw_buffers): ES 3.0's rules,
+        except that a default-framebuffer list of other than one entry is
+        INVALID_VALUE, as Chrome and WebKit make it."""
+        bufs = _buffer_list(buffers, "drawBuffersWEBGL")
+        if self._draw_fbo is None and len(bufs) != 1:
+            return self._error(GL.INVALID_VALUE)
+        self._set_draw_buffers(bufs)
 
     # -------------------------------------------------------------- queries --
     def checkFramebufferStatus(self, target):
@@ -566,22 +598,7 @@ class FramebufferObject2Mixin:
         self._set_attachment(*bound, lambda: Attachment(tex, level, 0, layer))
 
     def drawBuffers(self, buffers):
-        """ES 3.0 §4.2.1: the default framebuffer takes [BACK] or [NONE]; a framebuffer
-        object COLOR_ATTACHMENTi at position i, or NONE."""
-        bufs = [int(v) for v in args.js_to_uint32(args.number_list(buffers, "drawBuffers"))]
-        if len(bufs) > MAX_DRAW_BUFFERS:
-            return self._error(GL.INVALID_VALUE)
-        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
-        for i, b in enumerate(bufs):
-            if b not in COLOR_ENUMS and b not in (GL.NONE, GL.BACK):
-                return self._error(GL.INVALID_ENUM)
-            if fb.is_default:
-                ok = len(bufs) == 1 and b in (GL.BACK, GL.NONE)
-            else:
-                ok = b == GL.NONE or b == GL.COLOR_ATTACHMENT0 + i
-            if not ok:
-                return self._error(GL.INVALID_OPERATION)
-        fb._draw_buffers[:] = bufs + [GL.NONE] * (MAX_DRAW_BUFFERS - len(bufs))
+        self._set_draw_buffers(_buffer_list(buffers, "drawBuffers"))
 
     def readBuffer(self, src):
         """ES 3.0 §4.3.1: BACK for the default framebuffer, COLOR_ATTACHMENTi (i below
@@ -621,6 +638,10 @@ class FramebufferObject2Mixin:
                 return self._error(GL.INVALID_ENUM)
         if rect is not None and (rect[2] < 0 or rect[3] < 0):
             return self._error(GL.INVALID_VALUE)
+
+
+def _buffer_list(buffers, what):
+    return [int(v) for v in args.js_to_uint32(args.number_list(buffers, what))]
 
 
 def framebuffer_params(webgl2):

@@ -200,8 +200,10 @@ class StateMixin:
 
     def blendEquationSeparate(self, modeRGB, modeAlpha):
         rgb, alpha = args.uint32(modeRGB), args.uint32(modeAlpha)
-        # MIN/MAX are core in WebGL 2; WebGL 1 has them only through EXT_blend_minmax.
-        allowed = BLEND_EQUATIONS_2 if self._webgl2 else BLEND_EQUATIONS_1
+        # MIN/MAX are core in WebGL 2 (CORE_2); WebGL 1 has them through
+        # EXT_blend_minmax (MIN_EXT, MAX_EXT: the same values).
+        allowed = BLEND_EQUATIONS_2 if self._extension_enabled("EXT_blend_minmax") \
+            else BLEND_EQUATIONS_1
         if rgb not in allowed or alpha not in allowed:
             return self._error(GL.INVALID_ENUM)
         self._state.blend_eq = [rgb, alpha]

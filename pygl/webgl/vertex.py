@@ -188,6 +188,8 @@ class VertexMixin:
         }
         if self._webgl2:
             table[GL.VERTEX_ATTRIB_ARRAY_INTEGER] = lambda: a.integer
+        # = VERTEX_ATTRIB_ARRAY_DIVISOR_ANGLE; ANGLE_instanced_arrays is core in WebGL 2
+        if self._extension_enabled("ANGLE_instanced_arrays"):
             table[GL.VERTEX_ATTRIB_ARRAY_DIVISOR] = lambda: a.divisor
         if pname not in table:
             return self._error(GL.INVALID_ENUM)
