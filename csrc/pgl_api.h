@@ -199,7 +199,8 @@ typedef enum {
 typedef enum {
     PGL_ENC_DEFAULT = 0,  /* the storage's own type: unorm8, float32, int32, uint32 */
     PGL_ENC_UNORM = 1,    /* RGBA8: k / (2^bits - 1) with bits <= 8 stored as the 8-bit
-                             value of that fraction, round(k * 255 / (2^bits - 1))
+                             widening of k by bit replication (k << 3 | k >> 2 for 5
+                             bits: how Mesa's sampler and readPixels read it)
                              (RGBA4, RGB5_A1, RGB565); RGBA32F: the float32 of
                              k / (2^bits - 1) (RGB10_A2) */
     PGL_ENC_SRGB = 2,     /* RGBA32F: RGB are the linear values of 8-bit sRGB codes

@@ -211,7 +211,7 @@ extern const float pgl_srgb_decode[256];
 int32_t pgl_color_layout_of(const pgl_surface *s, pgl_color_layout *l);   /* its cls */
 uint32_t pgl_unorm_bits(float v, int32_t n);     /* float -> n-bit unorm, llvmpipe's */
 uint32_t pgl_scale_bits(uint32_t u, int32_t src, int32_t dst);   /* narrows unorm bits */
-uint8_t pgl_expand8(uint32_t k, int32_t n);      /* n-bit k -> round(k * 255 / (2^n-1)) */
+uint8_t pgl_expand8(uint32_t k, int32_t n);      /* n-bit k -> 8 bits, replicated */
 uint32_t pgl_replicate(uint32_t k, int32_t n, int32_t to);   /* n -> to bits, replicated */
 float pgl_unorm_float(float v, int32_t n);       /* RGBA32F unorm channel of n bits */
 float pgl_half_trunc(float v);

@@ -16,7 +16,7 @@
  * [0, 255].  Checked equal to llvmpipe on 1500 random factor/equation/color cases
  * (a float32 blend differed on a fifth of them, by up to 2/255).
  * Low-precision formats (RGBA4, RGB5_A1, RGB565: channels of n < 8 bits) store each
- * channel as the 8-bit value of k / (2^n - 1) (pgl_expand8); like llvmpipe, the color
+ * channel as k widened to 8 bits by bit replication (pgl_expand8); like llvmpipe, the color
  * is converted to unorm8 first, blended there against the destination widened to 8
  * bits by bit replication (llvmpipe's, pgl_color_formats.c), then narrowed to n bits
  * (pgl_scale_bits; 256-entry tables per channel).

@@ -19,11 +19,11 @@
  *    alpha unorm2(u16 / 65535) (0).  The result is always one of the two nearest
  *    values, which ES 3.0 §2.1.6.2 allows ("rounding to nearest is preferred").
  *    Blending reads such a destination widened to the blend type by bit replication
- *    (scale_bits again: k << 3 | k >> 2 for 5 bits), which is not always the stored
- *    8-bit value round(k * 255 / 31) (4 of the 32 5-bit values, 10 of the 64 6-bit
- *    ones differ by one): blend_dst of the layout maps one to the other.  With it an
- *    RGB565 / RGB5_A1 / RGBA4 SRC_ALPHA, ONE_MINUS_SRC_ALPHA blend equals llvmpipe's on
- *    every channel of 256 random pixels (without it, 4 channels differed by one).
+ *    (scale_bits again: k << 3 | k >> 2 for 5 bits), which is also how the channel is
+ *    stored (pgl_expand8: Mesa's sampler and readPixels read it so); blend_dst of the
+ *    layout maps any stored byte to that widening.  With it an RGB565 / RGB5_A1 /
+ *    RGBA4 SRC_ALPHA, ONE_MINUS_SRC_ALPHA blend equals llvmpipe's on every channel of
+ *    256 random pixels.
  *  - half float (lp_build_float_to_half): truncated toward zero, finite overflow
  *    saturating to +-65504, infinities and NaN kept, signs kept (0 differences).
  *  - R11F_G11F_B10F: the same truncation without sign: negatives (and -inf) -> 0,
@@ -220,9 +220,9 @@ uint32_t pgl_scale_bits(uint32_t u, int32_t src, int32_t dst)
 
 uint8_t pgl_expand8(uint32_t k, int32_t n)
 {
-    /* the 8-bit value of k / (2^n - 1): round(k * 255 / (2^n - 1)) (pgl_api.h) */
-    uint32_t m = (1u << n) - 1u;
-    return (uint8_t)((2u * k * 255u + m) / (2u * m));
+    /* k widened to 8 bits by bit replication (pgl_api.h): what Mesa's sampler and
+     * readPixels read a low-precision channel as */
+    return (uint8_t)pgl_replicate(k, n, 8);
 }
 
 uint32_t pgl_replicate(uint32_t k, int32_t n, int32_t to)

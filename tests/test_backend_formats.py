@@ -79,7 +79,12 @@ def scale_bits(u, src, dst):
 
 
 def expand8(k, n):
-    return np.floor(np.asarray(k, np.float64) * 255 / ((1 << n) - 1) + 0.5).astype(np.uint8)
+    """k of n bits widened to 8 by bit replication (how the channel is stored)."""
+    k = np.asarray(k, np.uint32)
+    out = k << (8 - n)
+    for shift in range(8 - 2 * n, -n, -n):
+        out |= k << shift if shift >= 0 else k >> -shift
+    return (out & 0xFF).astype(np.uint8)
 
 
 def low8(v, n):

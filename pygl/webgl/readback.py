@@ -160,16 +160,9 @@ def surface_values(surface, fmt, x, y, w, h, linear=False):
 def _fixed_values(raw, fmt, linear):
     """Normalized values of a fixed-point surface's elements."""
     if raw.dtype == np.uint8:
-        v = raw.astype(np.float64)
-        bits = tuple(fmt.bits) or (8, 8, 8, 8)
-        out = np.empty(v.shape, dtype=np.float64)
-        for c, b in enumerate(bits):
-            if b == 0:
-                out[..., c] = 1.0 if c == 3 else 0.0
-                continue
-            top = (1 << b) - 1       # the 8-bit element holds round(k * 255 / top)
-            out[..., c] = np.round(v[..., c] * (top / 255.0)) / top
-        return out
+        # an n-bit channel is stored widened to 8 bits by bit replication, which is
+        # what Mesa reads it as (pgl_api.h): the stored byte is the value
+        return raw.astype(np.float64) / 255.0
     v = raw.astype(np.float64)
     if fmt.kind == "srgb":        # the stored codes: ES 3.0 §4.3.2 does not linearize
         if not linear:
