@@ -21,6 +21,11 @@ enum {
     PGL_HALF = PGL_ONE / 2,
     PGL_MAX_SAMPLES = 16,
     PGL_BATCH_QUADS = PGL_LANES / 4,
+    /* Packed batches (pgl_fragment.c) hold up to a quad per lane. */
+    PGL_PACK_QUADS = PGL_LANES,
+    PGL_MAX_INPUT_ROWS = PGL_MAX_VARYING_WORDS + 7,      /* varyings, FragCoord, facing,
+                                                            PointCoord */
+    PGL_MAX_OUTPUT_ROWS = 4 * PGL_MAX_DRAW_BUFFERS + 2,  /* colors, discard, FragDepth */
     /* Guard range: snapped coordinates are clamped to [-2^16, 2^16] pixels, i.e.
      * |X| <= 2^24 in fixed point, and surfaces are at most 2^16 pixels wide (clip rect
      * clamped).  See pgl_setup.c for the overflow bound this gives. */
@@ -148,14 +153,22 @@ struct pgl_backend {
     int32_t color_reg[PGL_MAX_DRAW_BUFFERS];
     uint32_t *regs;                     /* nregs x PGL_LANES words */
 
-    /* the batch of quads waiting for the shader */
+    /* Packed batches (pgl_fragment.c), chosen when the shader takes no derivative:
+     * only the live lanes of the quads are shaded, side by side; the late stages and
+     * the color write then read the quad layout from qregs (nregs x PGL_LANES words),
+     * where the output rows are scattered back. */
+    int32_t pack;
+    uint32_t *qregs;                    /* NULL unless pack */
+    int32_t nin, in_rows[PGL_MAX_INPUT_ROWS];      /* the input rows, each once */
+    int32_t nout, out_rows[PGL_MAX_OUTPUT_ROWS];   /* the rows the later stages read */
+
+    /* the batch of quads waiting for the shader: at most PGL_BATCH_QUADS quads, or
+     * when packed as many as fill its lanes (up to PGL_PACK_QUADS); the color write and
+     * late stages see at most PGL_BATCH_QUADS at a time, moved to the front */
     int32_t nquads;
     int32_t qlive, qsamples;            /* its lanes with a covered sample, its samples */
-    int32_t qx[PGL_BATCH_QUADS], qy[PGL_BATCH_QUADS], qback[PGL_BATCH_QUADS];
-    uint32_t qmask[PGL_LANES];
-    uint8_t qrgba[PGL_MAX_DRAW_BUFFERS][PGL_LANES][4];  /* 8-bit targets: shader colors
-                                                           as unorm8 RGBA bytes, per lane */
-    float qz[PGL_LANES * PGL_MAX_SAMPLES];  /* late depth: per lane, per sample */
+    int32_t qx[PGL_PACK_QUADS], qy[PGL_PACK_QUADS], qback[PGL_PACK_QUADS];
+    uint32_t qmask[4 * PGL_PACK_QUADS];
 
     /* Threads (pgl_bands.c).  The back end that receives primitives either rasterizes
      * them itself (bands == NULL) or records them for its workers: copies of it, each
@@ -163,6 +176,12 @@ struct pgl_backend {
     pgl_bands *bands;
 
     pgl_prim prim;
+
+    /* Of the batch too, but large (18 KB): after prim, which the interpolation reads
+     * per quad.  With these before it the fragment stage measured 3-9% slower. */
+    uint8_t qrgba[PGL_MAX_DRAW_BUFFERS][PGL_LANES][4];  /* 8-bit targets: shader colors
+                                                           as unorm8 RGBA bytes, per lane */
+    float qz[4 * PGL_PACK_QUADS * PGL_MAX_SAMPLES];  /* late depth: per lane, per sample */
 };
 
 enum {
@@ -186,6 +205,10 @@ int32_t pgl_raster_rows(const pgl_backend *b, const int64_t *X, const int64_t *Y
                         int32_t *y0, int32_t *y1);
 /* Rasterizes the polygon now, over the rows b owns. */
 void pgl_raster_walk(pgl_backend *b, const int64_t *X, const int64_t *Y, int32_t n);
+
+/* pgl_setup.c: the shader registers of a back end (b->regs, and b->qregs when packed);
+ * 0 when out of memory (then nothing is allocated). */
+int32_t pgl_backend_regs(pgl_backend *b);
 
 /* pgl_fragment.c: quads with some covered sample, in rasterization order; a span is
  * nquads quads at x, x + 2, ... with the same masks. */

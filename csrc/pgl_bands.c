@@ -16,12 +16,11 @@
  * result depends on.  Statistics are sums over workers (every counter counts pixels,
  * lanes or samples, never batches); the status is the first error in worker order.
  *
- * Threads: the environment variable PYGL_THREADS (read at each draw; an integer
- * 1 .. PGL_MAX_THREADS, anything else is ignored) or else the online CPU count capped
- * at 8.  C keeps nothing between calls (DESIGN.md), so threads are created and joined
- * within each chunk of a draw: measured here at about 40 us per thread, i.e. 4 ms for
- * 100 full-screen draws that take about 200 ms -- 2%, not worth a pool that would
- * outlive the call.  A chunk of fewer than PGL_MIN_THREADED_PIXELS bounding-box pixels
+ * Threads: pgl_thread_count() (pgl_threads.h: PYGL_THREADS, else the online CPU count
+ * capped at 8).  C keeps nothing between calls (DESIGN.md), so threads are created and
+ * joined within each chunk of a draw (pgl_run_parallel): measured here at about 40 us
+ * per thread, i.e. 4 ms for 100 full-screen draws that take about 200 ms -- 2%, not
+ * worth a pool that would outlive the call.  A chunk of fewer than PGL_MIN_THREADED_PIXELS bounding-box pixels
  * (about the work that pays for one thread) creates none: the calling thread walks it
  * alone, as it does when one thread is asked for (then nothing is recorded at all).
  * Without pthreads (a compile-time check) the calling thread takes every band, which
@@ -38,18 +37,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include "pgl_backend.h"
-
-#if defined(__has_include)
-#if __has_include(<pthread.h>) && __has_include(<unistd.h>)
-#define PGL_HAVE_PTHREADS 1
-#include <pthread.h>
-#include <unistd.h>
-#endif
-#endif
+#include "pgl_threads.h"
 
 enum {
-    PGL_MAX_THREADS = 32,
-    PGL_DEFAULT_MAX_THREADS = 8,
     PGL_CHUNK_BYTES = 4 << 20,           /* recorded polygons between two runs */
     PGL_MIN_THREADED_PIXELS = 1 << 16    /* bounding-box pixels of a chunk */
 };
@@ -94,28 +84,10 @@ struct pgl_bands {
 
 static const size_t PRIM_HEAD = offsetof(pgl_prim, a0);
 
-/* PYGL_THREADS, else the online CPUs (at most PGL_DEFAULT_MAX_THREADS). */
-static int32_t thread_count(void)
-{
-    const char *env = getenv("PYGL_THREADS");
-    if (env && *env) {
-        char *end;
-        long v = strtol(env, &end, 10);
-        if (*end == '\0' && v >= 1)
-            return v < PGL_MAX_THREADS ? (int32_t)v : PGL_MAX_THREADS;
-    }
-#if defined(PGL_HAVE_PTHREADS) && defined(_SC_NPROCESSORS_ONLN)
-    long n = sysconf(_SC_NPROCESSORS_ONLN);
-    if (n >= 1)
-        return n < PGL_DEFAULT_MAX_THREADS ? (int32_t)n : PGL_DEFAULT_MAX_THREADS;
-#endif
-    return 1;
-}
-
 int32_t pgl_bands_begin(pgl_backend *b)
 {
     b->bands = NULL;
-    int32_t n = thread_count();
+    int32_t n = pgl_thread_count();
     if (n <= 1 || b->clip[3] - b->clip[1] <= PGL_BAND_ROWS)
         return PGL_OK;   /* one thread: b rasterizes as it goes */
     pgl_bands *bs = calloc(1, sizeof *bs);
@@ -170,17 +142,14 @@ static pgl_worker *worker(pgl_bands *bs, int32_t t)
     pgl_worker *w = calloc(1, sizeof *w);
     if (!w)
         return NULL;
-    int32_t nregs = f->d->fs.nregs > 0 ? f->d->fs.nregs : 1;
-    uint32_t *regs = calloc((size_t)nregs * PGL_LANES, sizeof(uint32_t));
-    if (!regs) {
-        free(w);
-        return NULL;
-    }
     w->be = *f;   /* the stages chosen for the draw */
     w->draw = *f->d;
     memset(&w->draw.stats, 0, sizeof w->draw.stats);
     w->be.d = &w->draw;
-    w->be.regs = regs;
+    if (!pgl_backend_regs(&w->be)) {
+        free(w);
+        return NULL;
+    }
     w->be.bands = NULL;
     w->be.nquads = 0;
     w->be.status = PGL_OK;
@@ -221,10 +190,10 @@ static void load_record(pgl_worker *w, const uint8_t *r, pgl_record *rec)
 }
 
 /* Takes bands until none is left and walks each band's records over its rows, then
- * shades what is left. */
-static void *work(void *arg)
+ * shades what is left: worker k of the array arg. */
+static void work_task(void *arg, int32_t k)
 {
-    pgl_worker *w = arg;
+    pgl_worker *w = ((pgl_worker **)arg)[k];
     pgl_bands *bs = w->bands;
     pgl_backend *b = &w->be;
     const int32_t y0 = bs->front->clip[1], y1 = bs->front->clip[3];
@@ -241,7 +210,6 @@ static void *work(void *arg)
     b->clip[1] = y0;
     b->clip[3] = y1;
     pgl_frag_flush(b);
-    return NULL;
 }
 
 /* Sorts the (band, record) pairs by band, keeping record order within a band (a
@@ -285,18 +253,7 @@ static void run_chunk(pgl_bands *bs)
         return;
     }
     bs->next = 0;
-#if defined(PGL_HAVE_PTHREADS)
-    pthread_t tid[PGL_MAX_THREADS];
-    int32_t started[PGL_MAX_THREADS] = {0};
-    for (int32_t t = 1; t < n; t++)
-        started[t] = pthread_create(&tid[t], NULL, work, w[t]) == 0;
-    work(w[0]);   /* a thread that could not start leaves its bands to the others */
-    for (int32_t t = 1; t < n; t++)
-        if (started[t])
-            pthread_join(tid[t], NULL);
-#else
-    work(w[0]);
-#endif
+    pgl_run_parallel(n, work_task, w);   /* a worker that runs late finds fewer bands */
     bs->recs.n = bs->bins.n = 0;
     bs->pixels = 0;
     for (int32_t t = 0; t < n; t++)   /* an error stops the draw at this chunk */
@@ -397,6 +354,7 @@ int32_t pgl_bands_end(pgl_backend *b)
             continue;
         merge_stats(&b->d->stats, &w->draw.stats);
         free(w->be.regs);
+        free(w->be.qregs);
         free(w);
     }
 #if defined(PGL_HAVE_PTHREADS)

@@ -1,6 +1,7 @@
 /* pgl_draw.c -- one draw call through the geometry front end (DESIGN.md stages 1-5):
  * vertex list -> per instance: fetch + vertex shading in batches of PGL_LANES ->
- * outcodes/window vertices -> primitive assembly -> clipping -> back end.
+ * outcodes/window vertices (these two on several threads for large draws, see
+ * shade_instance) -> primitive assembly -> clipping -> back end.
  *
  * Which vertices get shaded (each distinct vertex once per instance where cheap):
  *   drawArrays: the range [first, first + count), one record per vertex.
@@ -15,10 +16,15 @@
  * All per-draw storage is calloc'ed here and freed before returning: C keeps nothing
  * between calls and reads no uninitialized memory.
  */
+#if !defined(_WIN32)
+#define _POSIX_C_SOURCE 200809L
+#endif
 #include <stdlib.h>
 #include <string.h>
 
 #include "pgl_front.h"
+#include "pgl_fetch.h"
+#include "pgl_threads.h"
 
 typedef struct {
     int32_t *seq;       /* nseq record numbers in draw order, -1 = restart */
@@ -148,46 +154,137 @@ static uint32_t *lane_word(uint32_t *regs, int32_t reg, int32_t lane)
     return regs + (size_t)reg * PGL_LANES + (size_t)lane;
 }
 
-/* Shades records [0, nrec) for one instance, PGL_LANES at a time. */
-static int32_t shade_instance(pgl_draw *d, pgl_front *f, const vertex_list *vl,
-                              uint32_t *regs, uint32_t instance, int fetch)
+/* The results of lanes 0..n-1 into records base..base+n-1 (PGL_REC_* layout).  The
+ * source rows are looked up once per batch into locals (through d they would be read
+ * again after every store, which may alias them). */
+static void store_records(const pgl_draw *d, pgl_front *f, uint32_t *regs, int64_t base,
+                          int32_t n)
+{
+    const uint32_t *pos = lane_word(regs, d->position_reg, 0);
+    const uint32_t *psize = d->point_size_reg >= 0 ? lane_word(regs, d->point_size_reg, 0)
+                                                   : NULL;
+    const uint32_t *vary[PGL_MAX_VARYING_WORDS];
+    const int32_t nvary = f->nvary;
+    const size_t words = f->rec_words;
+    for (int32_t k = 0; k < nvary; k++)
+        vary[k] = lane_word(regs, d->vs_varying_regs[k], 0);
+    uint32_t *r = f->rec + (size_t)base * words;
+    for (int32_t l = 0; l < n; l++, r += words) {
+        for (int32_t k = 0; k < 4; k++)
+            r[PGL_REC_POS + k] = pos[(size_t)k * PGL_LANES + (size_t)l];
+        r[PGL_REC_PSIZE] = psize ? psize[l] : 0x3F800000u;   /* 1.0f */
+        for (int32_t k = 0; k < nvary; k++)
+            r[PGL_REC_VARY + k] = vary[k][l];
+    }
+}
+
+/* Shades the batches [b0, b1) of one instance (batch i: records [64 i, 64 i + 64)) into
+ * their records, with the registers regs; stops at the first batch that fails and
+ * returns its status, *done = the batches shaded before it. */
+static int32_t shade_batches(pgl_draw *d, pgl_front *f, const vertex_list *vl, uint32_t *regs,
+                             uint32_t instance, int64_t b0, int64_t b1, int64_t *done)
 {
     size_t rows = (size_t)d->vs.nregs * PGL_LANES;
-    for (int64_t base = 0; base < vl->nrec; base += PGL_LANES) {
+    *done = 0;
+    for (int64_t i = b0; i < b1; i++) {
+        int64_t base = i * PGL_LANES;
         int32_t n = vl->nrec - base < PGL_LANES ? (int32_t)(vl->nrec - base) : PGL_LANES;
         /* cleared per batch: a result never depends on which batch a vertex fell in */
         memset(regs, 0, rows * sizeof *regs);
-        for (int32_t l = 0; l < n; l++) {
-            uint32_t vertex = vl->elem[base + l];
-            pgl_fetch_vertex(d, regs, l, vertex, instance);   /* constants too */
-            if (d->vertex_id_reg >= 0)
-                *lane_word(regs, d->vertex_id_reg, l) = vertex;
-            if (d->instance_id_reg >= 0)
-                *lane_word(regs, d->instance_id_reg, l) = instance;
-        }
+        const uint32_t *vertex = vl->elem + base;
+        pgl_fetch_lanes(d, regs, 0, vertex, n, instance);   /* constants too */
+        for (int32_t l = 0; l < n && d->vertex_id_reg >= 0; l++)
+            *lane_word(regs, d->vertex_id_reg, l) = vertex[l];
+        for (int32_t l = 0; l < n && d->instance_id_reg >= 0; l++)
+            *lane_word(regs, d->instance_id_reg, l) = instance;
         int64_t budget = d->loop_budget;
         int32_t st = pgl_vm_run(&d->vs, regs, n, &budget);
         if (st != PGL_OK)
             return st;
-        d->stats.vertices_fetched += fetch ? n : 0;
-        d->stats.vertices_shaded += n;
-        for (int32_t l = 0; l < n; l++) {
-            uint32_t *r = f->rec + (size_t)(base + l) * f->rec_words;
-            for (int32_t k = 0; k < 4; k++)
-                r[PGL_REC_POS + k] = *lane_word(regs, d->position_reg + k, l);
-            r[PGL_REC_PSIZE] = d->point_size_reg >= 0 ? *lane_word(regs, d->point_size_reg, l)
-                                                      : 0x3F800000u;   /* 1.0f */
-            for (int32_t k = 0; k < f->nvary; k++)
-                r[PGL_REC_VARY + k] = *lane_word(regs, d->vs_varying_regs[k], l);
-        }
+        store_records(d, f, regs, base, n);
+        ++*done;
     }
     return PGL_OK;
 }
 
+/* Vertex shading on several threads.  The batches of an instance are cut into
+ * nthreads contiguous chunks, one per thread, each with its own registers and writing
+ * only its own records.  A batch holds the same vertices whatever the thread count
+ * (chunks are whole batches), and nothing a batch computes depends on another batch
+ * (its registers are cleared, its loop budget is its own), so every record is the one
+ * a single thread writes.  The status is the first failing batch's in vertex order (the
+ * lowest failing chunk's first failure) and the statistics count the batches before
+ * it, as on one thread, where shading stops there; what later chunks shaded is never
+ * used.  Each chunk also computes its records' outcodes and window vertices (per
+ * record, pgl_clip.c); primitives are assembled afterwards, in order, on the calling
+ * thread.  Fewer than PGL_MIN_THREAD_VERTICES records per thread would not pay for a
+ * thread (about 40 us to start, pgl_threads.h, against 2048 x 15..300 ns of fetch,
+ * shading and outcodes): the thread count is chosen once per draw from its record
+ * count, and a draw of fewer than 2 x 2048 records runs on the calling thread alone. */
+enum { PGL_MIN_THREAD_VERTICES = 2048 };
+
 typedef struct {
     vertex_list vl;
-    uint32_t *regs;
+    int32_t nthreads;   /* chosen once per draw */
+    uint32_t *regs;     /* nthreads register files */
 } draw_storage;
+
+typedef struct {
+    pgl_draw *d;
+    pgl_front *f;
+    const draw_storage *s;
+    uint32_t instance;
+    int64_t nbatch;
+    int32_t st[PGL_MAX_THREADS];
+    int64_t done[PGL_MAX_THREADS];
+} vs_chunks;
+
+static int64_t chunk_start(const vs_chunks *c, int32_t k)
+{
+    return (int64_t)((uint64_t)c->nbatch * (uint64_t)k / (uint64_t)c->s->nthreads);
+}
+
+static void shade_chunk(void *arg, int32_t k)
+{
+    vs_chunks *c = arg;
+    uint32_t *regs = c->s->regs + (size_t)k * (size_t)c->d->vs.nregs * PGL_LANES;
+    int64_t b0 = chunk_start(c, k), b1 = chunk_start(c, k + 1);
+    c->st[k] = shade_batches(c->d, c->f, &c->s->vl, regs, c->instance, b0, b1, &c->done[k]);
+    if (c->st[k] != PGL_OK)
+        return;
+    /* the chunk's outcodes and window vertices: pgl_clip_prepare numbers records from
+       f->rec, so a front whose arrays start at the chunk's first record does them */
+    int64_t r0 = b0 * PGL_LANES, r1 = b1 * PGL_LANES < c->s->vl.nrec ? b1 * PGL_LANES
+                                                                       : c->s->vl.nrec;
+    pgl_front part = *c->f;
+    part.rec += (size_t)r0 * part.rec_words;
+    part.code += r0;
+    part.win += r0;
+    pgl_clip_prepare(&part, r1 - r0);
+}
+
+/* Shades records [0, nrec) for one instance. */
+static int32_t shade_instance(pgl_draw *d, pgl_front *f, const draw_storage *s,
+                              uint32_t instance, int fetch)
+{
+    vs_chunks c;
+    c.d = d;
+    c.f = f;
+    c.s = s;
+    c.instance = instance;
+    c.nbatch = (s->vl.nrec + PGL_LANES - 1) / PGL_LANES;
+    pgl_run_parallel(s->nthreads, shade_chunk, &c);
+    int64_t batches = 0;
+    int32_t st = PGL_OK;
+    for (int32_t k = 0; k < s->nthreads && st == PGL_OK; k++) {
+        batches += c.done[k];
+        st = c.st[k];
+    }
+    int64_t shaded = batches * PGL_LANES < s->vl.nrec ? batches * PGL_LANES : s->vl.nrec;
+    d->stats.vertices_fetched += fetch ? shaded : 0;
+    d->stats.vertices_shaded += shaded;
+    return st;
+}
 
 static int32_t allocate(pgl_draw *d, pgl_front *f, draw_storage *s)
 {
@@ -195,7 +292,11 @@ static int32_t allocate(pgl_draw *d, pgl_front *f, draw_storage *s)
     f->nvary = d->nvarying;
     f->rec_words = (size_t)PGL_REC_VARY + (size_t)d->nvarying;
     uint64_t nrec = (uint64_t)s->vl.nrec;
-    s->regs = alloc_array((uint64_t)d->vs.nregs * PGL_LANES, sizeof *s->regs);
+    int64_t most = s->vl.nrec / PGL_MIN_THREAD_VERTICES;
+    int32_t n = pgl_thread_count();
+    s->nthreads = most < n ? (most > 1 ? (int32_t)most : 1) : n;
+    s->regs = alloc_array((uint64_t)s->nthreads * (uint64_t)d->vs.nregs * PGL_LANES,
+                          sizeof *s->regs);
     f->rec = alloc_array(nrec * f->rec_words, sizeof *f->rec);
     f->code = alloc_array(nrec, sizeof *f->code);
     f->win = alloc_array(nrec, sizeof *f->win);
@@ -221,10 +322,9 @@ static int32_t run_instances(pgl_draw *d, pgl_front *f, draw_storage *s)
 {
     int fetch = pgl_fetch_active(d);
     for (int32_t inst = 0; inst < d->instance_count; inst++) {
-        int32_t st = shade_instance(d, f, &s->vl, s->regs, (uint32_t)inst, fetch);
+        int32_t st = shade_instance(d, f, s, (uint32_t)inst, fetch);
         if (st != PGL_OK)
             return st;
-        pgl_clip_prepare(f, s->vl.nrec);
         pgl_assemble(f, s->vl.seq, s->vl.nseq, d->mode);
     }
     return PGL_OK;

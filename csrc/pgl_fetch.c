@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "pgl_front.h"
+#include "pgl_fetch.h"
 
 static uint32_t f2u(float f) { uint32_t u; memcpy(&u, &f, 4); return u; }
 
@@ -131,29 +132,71 @@ int pgl_fetch_active(const pgl_draw *d)
     return 0;
 }
 
-void pgl_fetch_vertex(const pgl_draw *d, uint32_t *regs, int32_t lane, uint32_t vertex,
-                      uint32_t instance)
+/* One enabled attribute's value for `element` (missing components default to
+ * (0, 0, 0, 1), ES 3.0 §2.8). */
+static void fetch_element(const pgl_attrib *a, int32_t size, uint64_t element, uint32_t v[4])
+{
+    v[0] = v[1] = v[2] = 0u;
+    v[3] = a->integer ? 1u : f2u(1.0f);
+    uint8_t buf[16];
+    read_element(a, element, element_bytes(a, size), buf);
+    decode(a, buf, size, v);
+}
+
+/* Attribute a for lanes lane0 .. lane0+n-1 (vertex indices vertex[0..n)) into its rows,
+ * one row at a time.  GL_FLOAT (the bits as stored) skips the generic decode: a read
+ * inside the buffer copies the components, one that would leave it makes every
+ * component zero, as read_element and decode do. */
+static void fetch_attrib(const pgl_attrib *a, int32_t rows, uint32_t *row0, int32_t lane0,
+                         const uint32_t *vertex, int32_t n, uint32_t instance)
+{
+    uint32_t v[PGL_LANES][4];
+    int32_t size = a->size < 1 ? 1 : (a->size > 4 ? 4 : a->size);
+    if (!a->enabled || a->divisor > 0) {   /* one value for every lane */
+        if (!a->enabled)
+            memcpy(v[0], a->constant, sizeof v[0]);
+        else
+            fetch_element(a, size, instance / (uint32_t)a->divisor, v[0]);
+        for (int32_t l = 1; l < n; l++)
+            memcpy(v[l], v[0], sizeof v[0]);
+    } else if (a->type == PGL_GL_FLOAT && a->data && a->offset >= 0 && a->stride > 0 &&
+               a->data_size >= 4 * (int64_t)size) {
+        uint64_t limit = (uint64_t)(a->data_size - 4 * (int64_t)size);
+        uint64_t off = (uint64_t)a->offset, stride = (uint64_t)a->stride;
+        uint64_t last = off <= limit ? (limit - off) / stride : 0;
+        for (int32_t l = 0; l < n; l++) {
+            v[l][0] = v[l][1] = v[l][2] = 0u;
+            v[l][3] = a->integer ? 1u : f2u(1.0f);
+            if (off <= limit && vertex[l] <= last)
+                memcpy(v[l], a->data + off + vertex[l] * stride, 4 * (size_t)size);
+            else   /* the components read as zero bytes */
+                memset(v[l], 0, 4 * (size_t)size);
+        }
+    } else {
+        for (int32_t l = 0; l < n; l++)
+            fetch_element(a, size, vertex[l], v[l]);
+    }
+    for (int32_t c = 0; c < rows; c++) {
+        uint32_t *row = row0 + (size_t)c * PGL_LANES + (size_t)lane0;
+        for (int32_t l = 0; l < n; l++)
+            row[l] = v[l][c];
+    }
+}
+
+void pgl_fetch_lanes(const pgl_draw *d, uint32_t *regs, int32_t lane0, const uint32_t *vertex,
+                     int32_t n, uint32_t instance)
 {
     for (int i = 0; i < PGL_MAX_ATTRIBS; i++) {
         const pgl_attrib *a = &d->attribs[i];
         if (a->reg < 0 || a->reg >= d->vs.nregs)
             continue;
-        uint32_t v[4];
-        if (!a->enabled) {
-            memcpy(v, a->constant, sizeof v);
-        } else {
-            /* missing components default to (0, 0, 0, 1) (ES 3.0 §2.8) */
-            uint32_t one = a->integer ? 1u : f2u(1.0f);
-            v[0] = v[1] = v[2] = 0u;
-            v[3] = one;
-            int32_t size = a->size < 1 ? 1 : (a->size > 4 ? 4 : a->size);
-            uint64_t element = a->divisor > 0 ? instance / (uint32_t)a->divisor : vertex;
-            uint8_t buf[16];
-            read_element(a, element, element_bytes(a, size), buf);
-            decode(a, buf, size, v);
-        }
         int32_t rows = d->vs.nregs - a->reg < 4 ? d->vs.nregs - a->reg : 4;
-        for (int32_t c = 0; c < rows; c++)
-            regs[(size_t)(a->reg + c) * PGL_LANES + (size_t)lane] = v[c];
+        fetch_attrib(a, rows, regs + (size_t)a->reg * PGL_LANES, lane0, vertex, n, instance);
     }
+}
+
+void pgl_fetch_vertex(const pgl_draw *d, uint32_t *regs, int32_t lane, uint32_t vertex,
+                      uint32_t instance)
+{
+    pgl_fetch_lanes(d, regs, lane, &vertex, 1, instance);
 }

@@ -14,6 +14,19 @@
  * (lp_bld_interp.c calc_centroid_offsets); "covered" is the rasterized coverage after
  * SAMPLE_COVERAGE, before the depth and stencil tests.  Helper lanes (no coverage)
  * use the centre.  Only draws with a centroid varying run that code.
+ *
+ * Packed batches (b->pack, chosen per draw by pgl_setup.c when the shader takes no
+ * derivative: no DDX/DDY and no implicit-LOD lookup): then nothing a lane computes
+ * depends on the other lanes, so the helper lanes are not shaded at all.  Each quad's
+ * inputs are written to the four lanes after the batch's last live lane and its live
+ * lanes moved together (in lane order), so the batch holds only live lanes, quad after
+ * quad; it is shaded when fewer than four lanes are left (pad_lanes gives those lane
+ * 0's inputs; their results are never read).  After the shader the output
+ * rows (colors, discard, gl_FragDepth) are scattered back to the quad layout in
+ * b->qregs, and the late stages and the color write run over groups of at most
+ * PGL_BATCH_QUADS quads, in batch order, exactly as they run over an unpacked batch:
+ * the same quads in the same order with the same per-lane values give the same pixels
+ * and statistics, helper_lanes aside (0).
  */
 #include <string.h>
 #include "pgl_backend.h"
@@ -146,7 +159,7 @@ static inline uint32_t quad_masks(pgl_backend *b, const uint32_t cover[4], int32
 /* What quad_in does, read from the back end once per call: locals the compiler can
  * keep in registers across the stores into the batch. */
 typedef struct {
-    int32_t samples, need_bary, need_z, early_ds, shade, has_inputs, keep_z;
+    int32_t samples, need_bary, need_z, early_ds, shade, has_inputs, keep_z, pack;
     int32_t live, nsamples;   /* of the quads' masks, unless early tests change them */
 } pgl_quad_plan;
 
@@ -169,7 +182,31 @@ static inline pgl_quad_plan quad_plan(const pgl_backend *b, const uint32_t m[4])
     pl.shade = b->shade;
     pl.has_inputs = b->has_inputs;
     pl.keep_z = !b->early && b->ds && b->need_z && b->frag_depth_reg < 0;
+    pl.pack = b->pack;
     return pl;
+}
+
+/* A batch is shaded when its quads fill PGL_BATCH_QUADS, or when packed once the next
+ * quad's four input lanes might not fit (so at least 61 of the 64 lanes are used). */
+static inline int32_t batch_full(const pgl_backend *b)
+{
+    return b->pack ? b->qlive > PGL_LANES - 4 : b->nquads == PGL_BATCH_QUADS;
+}
+
+/* Moves the live lanes (masks m) of the quad written at lanes at..at+3 to at, at+1, ...
+ * in every input row (lane order kept: the row's later lanes only move down). */
+static void pack_lanes(pgl_backend *b, int32_t at, const uint32_t m[4])
+{
+    int32_t from[5], n = 0;
+    for (int32_t l = 0; l < 4; l++) {   /* branch-free: the masks are irregular */
+        from[n] = l;
+        n += m[l] != 0;
+    }
+    for (int32_t i = 0; i < b->nin; i++) {
+        uint32_t *row = &b->regs[(size_t)b->in_rows[i] * PGL_LANES + (size_t)at];
+        for (int32_t j = 0; j < n; j++)
+            row[j] = row[from[j]];
+    }
 }
 
 /* One covered quad with sample masks cover: early tests, then into the batch. */
@@ -199,21 +236,26 @@ PGL_SPECIALISE void quad_in(pgl_backend *b, const pgl_quad_plan pl, int32_t x, i
     }
     if (!pl.shade)   /* nothing the shader computes would be used */
         return;
+    int32_t live = pl.live, nsamples = pl.nsamples;
+    if (pl.early_ds)
+        count_lanes(m, S, &live, &nsamples);
     int32_t q = b->nquads, lane0 = 4 * q;
-    if (pl.has_inputs)
-        write_inputs(b, x, y, lane0, l1, l2, zc, cover);
+    if (pl.has_inputs) {
+        int32_t at = pl.pack ? b->qlive : lane0;
+        write_inputs(b, x, y, at, l1, l2, zc, cover);
+        if (pl.pack && live < 4)
+            pack_lanes(b, at, m);
+    }
     b->qx[q] = x;
     b->qy[q] = y;
     b->qback[q] = p->back;
     memcpy(&b->qmask[lane0], m, sizeof m);
-    int32_t live = pl.live, nsamples = pl.nsamples;
-    if (pl.early_ds)
-        count_lanes(m, S, &live, &nsamples);
     b->qlive += live;
     b->qsamples += nsamples;
     if (pl.keep_z)
         memcpy(&b->qz[lane0 * S], zs, sizeof(float) * 4 * (size_t)S);
-    if (++b->nquads == PGL_BATCH_QUADS)
+    b->nquads++;
+    if (batch_full(b))
         pgl_frag_flush(b);
 }
 
@@ -230,7 +272,8 @@ static void append_quads(pgl_backend *b, const pgl_quad_plan pl, int32_t x, int3
                          int32_t nquads, const uint32_t m[4])
 {
     while (nquads > 0) {
-        int32_t q0 = b->nquads, k = PGL_BATCH_QUADS - q0;
+        int32_t q0 = b->nquads;
+        int32_t k = pl.pack ? (PGL_LANES - b->qlive) / pl.live : PGL_BATCH_QUADS - q0;
         k = k < nquads ? k : nquads;
         for (int32_t i = 0; i < k; i++) {
             b->qx[q0 + i] = x + 2 * i;
@@ -243,7 +286,7 @@ static void append_quads(pgl_backend *b, const pgl_quad_plan pl, int32_t x, int3
         b->nquads += k;
         x += 2 * k;
         nquads -= k;
-        if (b->nquads == PGL_BATCH_QUADS)
+        if (batch_full(b))
             pgl_frag_flush(b);
     }
 }
@@ -318,6 +361,95 @@ static void late_quad(pgl_backend *b, int32_t q)
         b->qmask[lane0 + l] = m[l];
 }
 
+/* The stages after the shader for quads 0..n-1 (n <= PGL_BATCH_QUADS) of the batch,
+ * their shader results in b->regs in the quad layout. */
+static void finish_quads(pgl_backend *b, int32_t n)
+{
+    for (int32_t q = 0; b->late && q < n; q++)
+        late_quad(b, q);
+    if (b->color)
+        b->color(b, n);
+}
+
+/* Moves quads q0..q0+k-1 of the batch to 0..k-1 (what finish_quads reads). */
+static void move_quads(pgl_backend *b, int32_t q0, int32_t k)
+{
+    const size_t S = (size_t)b->samples;
+    memmove(b->qx, b->qx + q0, (size_t)k * sizeof *b->qx);
+    memmove(b->qy, b->qy + q0, (size_t)k * sizeof *b->qy);
+    memmove(b->qback, b->qback + q0, (size_t)k * sizeof *b->qback);
+    memmove(b->qmask, b->qmask + 4 * q0, 4 * (size_t)k * sizeof *b->qmask);
+    memmove(b->qz, b->qz + 4 * (size_t)q0 * S, 4 * (size_t)k * S * sizeof *b->qz);
+}
+
+/* Output rows of the packed lanes from, from + 1, ... to the quad-layout lanes to[]. */
+static void scatter(const pgl_backend *b, const uint32_t *packed, uint32_t *quad,
+                    int32_t from, const int32_t *to, int32_t n)
+{
+    for (int32_t i = 0; i < b->nout; i++) {
+        size_t row = (size_t)b->out_rows[i] * PGL_LANES;
+        const uint32_t *src = packed + row + (size_t)from;
+        uint32_t *dst = quad + row;
+        for (int32_t j = 0; j < n; j++)
+            dst[to[j]] = src[j];
+    }
+}
+
+/* A shaded packed batch of n quads: group by group of PGL_BATCH_QUADS quads, the
+ * output rows of their live lanes (packed in quad and lane order) back to the quad
+ * layout in b->qregs, then finish_quads over the group with b->regs = b->qregs and
+ * the group's own lane and sample counts (what the color write reads).  A batch of
+ * at most PGL_BATCH_QUADS whole quads is already in the quad layout. */
+static void finish_packed(pgl_backend *b, int32_t n)
+{
+    if (n <= PGL_BATCH_QUADS && b->qlive == 4 * n) {
+        finish_quads(b, n);
+        return;
+    }
+    uint32_t *packed = b->regs;
+    int32_t next = 0;   /* the next packed lane */
+    for (int32_t q0 = 0; q0 < n; q0 += PGL_BATCH_QUADS) {
+        int32_t k = n - q0 < PGL_BATCH_QUADS ? n - q0 : PGL_BATCH_QUADS;
+        if (q0 > 0)
+            move_quads(b, q0, k);
+        int32_t to[PGL_LANES + 1], live = 0, nsamples = 0;
+        for (int32_t l = 0; l < 4 * k; l++) {   /* branch-free: the masks are irregular */
+            to[live] = l;
+            live += b->qmask[l] != 0;
+        }
+        for (int32_t l = 0; b->samples > 1 && l < 4 * k; l++)
+            nsamples += pgl_popcount(b->qmask[l]);
+        nsamples = b->samples > 1 ? nsamples : live;
+        scatter(b, packed, b->qregs, next, to, live);
+        next += live;
+        b->qlive = live;
+        b->qsamples = nsamples;
+        b->regs = b->qregs;
+        finish_quads(b, k);
+        b->regs = packed;
+    }
+}
+
+/* The lanes a packed batch is shaded with.  The VM's loops are fastest over exactly
+ * PGL_LANES lanes (pgl_vm.c: a constant trip count vectorizes), and a packed batch
+ * usually holds 61 to 63: the free lanes then get lane 0's inputs, so they compute what
+ * lane 0 computes (a loop's any-lane condition, hence the loop budget, is unchanged),
+ * and their results are never read.  Like helper lanes they are not fragments.  A
+ * batch of at most half the lanes (the end of a draw or of a band) is shaded as it
+ * is: there the copies would cost more than the slower loops save. */
+static int32_t pad_lanes(pgl_backend *b)
+{
+    const int32_t live = b->qlive;
+    if (live <= PGL_LANES / 2 || live == PGL_LANES)
+        return live;
+    for (int32_t i = 0; i < b->nin; i++) {
+        uint32_t *row = &b->regs[(size_t)b->in_rows[i] * PGL_LANES];
+        for (int32_t l = live; l < PGL_LANES; l++)
+            row[l] = row[0];
+    }
+    return PGL_LANES;
+}
+
 void pgl_frag_flush(pgl_backend *b)
 {
     pgl_draw *d = b->d;
@@ -327,20 +459,22 @@ void pgl_frag_flush(pgl_backend *b)
         b->qlive = b->qsamples = 0;
         return;
     }
+    int32_t lanes = b->pack ? pad_lanes(b) : 4 * n;
     d->stats.fragments_shaded += b->qlive;
-    d->stats.helper_lanes += 4 * n - b->qlive;
+    d->stats.helper_lanes += b->pack ? 0 : lanes - b->qlive;
     if (b->nsmooth + b->nflat > 0)
         d->stats.stages |= PGL_STAGE_INTERPOLATE;
     int64_t budget = d->loop_budget;
-    int32_t st = pgl_vm_run(&d->fs, b->regs, 4 * n, &budget);
+    int32_t st = pgl_vm_run(&d->fs, b->regs, lanes, &budget);
     d->stats.stages |= PGL_STAGE_FRAGMENT_SHADER;
     if (st != PGL_OK) {
         b->status = st;
+        b->qlive = b->qsamples = 0;
         return;
     }
-    for (int32_t q = 0; b->late && q < n; q++)
-        late_quad(b, q);
-    if (b->color)
-        b->color(b, n);
+    if (b->pack)
+        finish_packed(b, n);
+    else
+        finish_quads(b, n);
     b->qlive = b->qsamples = 0;
 }

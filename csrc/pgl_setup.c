@@ -156,17 +156,69 @@ static void choose_coverage(pgl_backend *b, const pgl_draw *d)
                            b->color_reg[0] >= 0;
 }
 
+/* 1 when the fragment shader takes a derivative: DDX, DDY, or a TEX whose LOD comes
+ * from the quad's derivatives (implicit, or implicit plus a bias; pgl_api.h).  Only
+ * then does a lane's result depend on the other lanes of its 2x2 quad. */
+static int32_t takes_derivatives(const pgl_program *fs)
+{
+    for (int32_t i = 0; fs->code && i < fs->ncode; i++) {
+        const uint32_t *w = fs->code + (size_t)i * PGL_INSTR_WORDS;
+        uint32_t lod = w[3] & PGL_TEX_LOD_MASK;   /* b: the target and flags */
+        if (w[0] == PGL_OP_DDX || w[0] == PGL_OP_DDY ||
+            (w[0] == PGL_OP_TEX && (lod == PGL_TEX_LOD_IMPLICIT || lod == PGL_TEX_LOD_BIAS)))
+            return 1;
+    }
+    return 0;
+}
+
+/* Adds rows [r, r + n) to the list (each row once; r < 0: none). */
+static void add_rows(int32_t *list, int32_t *count, int32_t max, int32_t r, int32_t n)
+{
+    for (int32_t k = 0; r >= 0 && k < n; k++) {
+        int32_t i = 0;
+        while (i < *count && list[i] != r + k)
+            i++;
+        if (i == *count && *count < max)
+            list[(*count)++] = r + k;
+    }
+}
+
+/* Packed batches when no lane needs its quad's neighbours (pgl_fragment.c): the rows
+ * the quads' inputs are written to, and the rows the stages after the shader read. */
+static void choose_packing(pgl_backend *b, const pgl_draw *d)
+{
+    b->pack = !takes_derivatives(&d->fs);
+    for (int32_t i = 0; i < b->nsmooth; i++)
+        add_rows(b->in_rows, &b->nin, PGL_MAX_INPUT_ROWS, b->smooth_reg[i], 1);
+    for (int32_t i = 0; i < b->nflat; i++)
+        add_rows(b->in_rows, &b->nin, PGL_MAX_INPUT_ROWS, b->flat_reg[i], 1);
+    add_rows(b->in_rows, &b->nin, PGL_MAX_INPUT_ROWS, b->frag_coord_reg, 4);
+    add_rows(b->in_rows, &b->nin, PGL_MAX_INPUT_ROWS, b->front_facing_reg, 1);
+    add_rows(b->in_rows, &b->nin, PGL_MAX_INPUT_ROWS, b->point_coord_reg, 2);
+    for (int32_t i = 0; i < PGL_MAX_DRAW_BUFFERS; i++)
+        add_rows(b->out_rows, &b->nout, PGL_MAX_OUTPUT_ROWS, b->color_reg[i], 4);
+    add_rows(b->out_rows, &b->nout, PGL_MAX_OUTPUT_ROWS, b->discard_reg, 1);
+    add_rows(b->out_rows, &b->nout, PGL_MAX_OUTPUT_ROWS, b->frag_depth_reg, 1);
+}
+
+int32_t pgl_backend_regs(pgl_backend *b)
+{
+    int32_t nregs = b->d->fs.nregs > 0 ? b->d->fs.nregs : 1;
+    b->regs = calloc((size_t)nregs * PGL_LANES, sizeof(uint32_t));
+    b->qregs = b->pack ? calloc((size_t)nregs * PGL_LANES, sizeof(uint32_t)) : NULL;
+    if (b->regs && (b->qregs || !b->pack))
+        return 1;
+    free(b->regs);
+    free(b->qregs);
+    b->regs = b->qregs = NULL;
+    return 0;
+}
+
 pgl_backend *pgl_backend_begin(pgl_draw *d)
 {
     pgl_backend *b = calloc(1, sizeof *b);
     if (!b)
         return NULL;
-    int32_t nregs = d->fs.nregs > 0 ? d->fs.nregs : 1;
-    b->regs = calloc((size_t)nregs * PGL_LANES, sizeof(uint32_t));
-    if (!b->regs) {
-        free(b);
-        return NULL;
-    }
     b->d = d;
     b->raster_stages = PGL_STAGE_RASTER;
     const pgl_surface *s = any_surface(d);
@@ -176,6 +228,7 @@ pgl_backend *pgl_backend_begin(pgl_draw *d)
     set_sample_positions(b);
     set_clip_rect(b, d);
     choose_inputs(b, d);
+    choose_packing(b, d);
     choose_coverage(b, d);
     /* Early depth/stencil gives the same result as late whenever nothing the shader
      * computes can change which samples reach the tests or their depth. */
@@ -192,8 +245,13 @@ pgl_backend *pgl_backend_begin(pgl_draw *d)
     b->late = b->discard_reg >= 0 || b->alpha_to_coverage || (!b->early && b->ds != NULL);
     if (d->scissor_enable)
         b->raster_stages |= PGL_STAGE_SCISSOR;
+    if (!pgl_backend_regs(b)) {
+        free(b);
+        return NULL;
+    }
     if (pgl_bands_begin(b) != PGL_OK) {
         free(b->regs);
+        free(b->qregs);
         free(b);
         return NULL;
     }
@@ -207,6 +265,7 @@ int32_t pgl_backend_end(pgl_backend *b)
     pgl_frag_flush(b);
     int32_t status = pgl_bands_end(b);
     free(b->regs);
+    free(b->qregs);
     free(b);
     return status;
 }
