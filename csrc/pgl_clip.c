@@ -218,7 +218,7 @@ void pgl_clip_point(pgl_front *f, int32_t a)
 {
     if (!f->be)
         return;
-    pgl_vertex_out w = f->win[a];
+    pgl_vertex_out w;
     if (f->code[a] != 0) {   /* §2.17: a point outside the volume is discarded */
         const uint32_t *v[1] = {record(f, a)};
         if (!needs_clip(f, f->code[a], f->code[a]))
@@ -227,6 +227,8 @@ void pgl_clip_point(pgl_front *f, int32_t a)
         if (outcode(v[0]) != 0)
             return;
         to_window(f, v[0], &w);
+    } else {
+        w = f->win[a];   /* read only now: a rejected point never touches its window */
     }
     f->d->stats.primitives_after_clip++;
     pgl_backend_point(f->be, &w);

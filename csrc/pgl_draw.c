@@ -23,7 +23,6 @@
 #include <string.h>
 
 #include "pgl_front.h"
-#include "pgl_fetch.h"
 #include "pgl_threads.h"
 
 typedef struct {

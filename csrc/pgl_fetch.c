@@ -9,7 +9,6 @@
 #include <string.h>
 
 #include "pgl_front.h"
-#include "pgl_fetch.h"
 
 static uint32_t f2u(float f) { uint32_t u; memcpy(&u, &f, 4); return u; }
 
@@ -193,10 +192,4 @@ void pgl_fetch_lanes(const pgl_draw *d, uint32_t *regs, int32_t lane0, const uin
         int32_t rows = d->vs.nregs - a->reg < 4 ? d->vs.nregs - a->reg : 4;
         fetch_attrib(a, rows, regs + (size_t)a->reg * PGL_LANES, lane0, vertex, n, instance);
     }
-}
-
-void pgl_fetch_vertex(const pgl_draw *d, uint32_t *regs, int32_t lane, uint32_t vertex,
-                      uint32_t instance)
-{
-    pgl_fetch_lanes(d, regs, lane, &vertex, 1, instance);
 }

@@ -42,10 +42,11 @@ typedef struct {
 
 /* pgl_fetch.c: 1 when some attribute is read from a buffer (the fetch stage runs). */
 int pgl_fetch_active(const pgl_draw *d);
-/* Writes every attribute the VS reads, for vertex index `vertex` of `instance`, into
- * lane `lane` of regs (nregs rows of PGL_LANES words). */
-void pgl_fetch_vertex(const pgl_draw *d, uint32_t *regs, int32_t lane, uint32_t vertex,
-                      uint32_t instance);
+/* Writes every attribute the VS reads into lanes lane0 .. lane0+n-1 of regs (nregs
+ * rows of PGL_LANES words; lane0 + n <= PGL_LANES): lane lane0+l gets vertex index
+ * vertex[l] of `instance`. */
+void pgl_fetch_lanes(const pgl_draw *d, uint32_t *regs, int32_t lane0, const uint32_t *vertex,
+                     int32_t n, uint32_t instance);
 
 /* pgl_assemble.c: assembles `mode` primitives from seq[0..n-1] (record numbers; -1 is a
  * primitive restart) and hands each to pgl_clip_point/line/triangle in order. */

@@ -995,6 +995,7 @@ def test_batches_span_primitives_and_count_lanes(lib):
     runs, lanes = t.lib.harness_fs_runs, t.lib.harness_fs_lanes
     t.draw("tri", verts)
     st = t.stats()
-    assert st.fragments_shaded == 20 and st.helper_lanes == 60
-    assert t.lib.harness_fs_lanes - lanes == 80 and t.lib.harness_fs_runs - runs == 2
+    # the fake shader takes no derivatives: live lanes are packed, no helper runs
+    assert st.fragments_shaded == 20 and st.helper_lanes == 0
+    assert t.lib.harness_fs_lanes - lanes == 20 and t.lib.harness_fs_runs - runs == 1
     assert t.color[:, :, 0, 0].sum() == 20
