@@ -22,15 +22,23 @@
  *     at 8 bits, which is what llvmpipe computes for 8-bit unorm textures (its AoS
  *     path).  The coordinate is taken to fixed point rounded, round(u * 256) - 128 (half
  *     a texel), integer part >> 8, weight & 255; the LOD fraction is truncated to 8
- *     bits.  Measured on Mesa llvmpipe: a 2-texel RGBA8 ramp sampled at 57 points gave
- *     exactly these values (truncated weights or truncating lerps miss 30 to 57 of
- *     them), and the trilinear blends of the LOD comment below need the truncated LOD
- *     weight with the rounding lerp.
+ *     bits.  The rounding is to nearest, ties to even: lp_build_sample_image_linear
+ *     (lp_bld_sample_aos.c) scales by size * 256 and converts with lp_build_iround,
+ *     which on SSE2 / AVX is cvtps2dq; with the conformance suite's perspective plane
+ *     fed llvmpipe's own coordinates, the one pixel left at a tie (u * 256 = 10416.5)
+ *     became equal.  Measured on Mesa llvmpipe: a 2-texel RGBA8 ramp sampled at 57
+ *     points gave exactly these values (truncated weights or truncating lerps miss 30
+ *     to 57 of them), and the trilinear blends of the LOD comment below need the
+ *     truncated LOD weight with the rounding lerp.  The 8-bit result becomes a float
+ *     as llvmpipe converts it (unorm8_to_float: v times the float of 1/255).
  *     This is llvmpipe's AoS path, which it takes for REPEAT and CLAMP_TO_EDGE on
  *     non-cube targets (see unorm8_path); MIRRORED_REPEAT and the seamless cube
- *     filter the same 0..255 values with float weights.  A perspective plane drawn
- *     with each of the six min filters and each wrap mode matched Mesa's image
- *     bit for bit (except at most 0.1% of pixels off by 1).
+ *     filter in float, as llvmpipe's SoA path does: texels as unorm8_to_float, the
+ *     fused lerps of the FLOAT32 case, llvmpipe's mirror math (axis_mirrored).  A
+ *     perspective plane drawn with each of the six min filters and each wrap mode
+ *     matched Mesa's image bit for bit (except at most 0.1% of pixels off by 1); the
+ *     conformance suite's texture cases, fed llvmpipe's own interpolated coordinates,
+ *     all equal Mesa's images (conformance/cases/textures.py).
  *     A per-lane LOD (bias, explicit LOD, gradients) with unlike min and mag image
  *     filters (e.g. LINEAR_MIPMAP_LINEAR + NEAREST) also filters in float, with the
  *     LOD fraction unquantized: llvmpipe gives such lookups one LOD per element, and
@@ -40,9 +48,10 @@
  *     the conformance suite: textureLod and texture(bias) over LINEAR_MIPMAP_LINEAR +
  *     NEAREST went from 1/255 (and 2/255) off on 394 and 682 of 1024 pixels to equal
  *     Mesa's images; so did generateMipmap's trilinear case.
- *   - FLOAT32: float32 weights, lerp a + w * (b - a) (llvmpipe's float lerp).  The same
- *     57-point ramp in RGBA16F: 55 results equal llvmpipe's, 2 differ by 1/255
- *     (llvmpipe's weights round differently in the last float bits).
+ *   - FLOAT32: float32 weights, lerp a + w * (b - a) rounded once (lerp_fused:
+ *     llvmpipe's float lerp is an llvm.fmuladd, one FMA on the hosts that have it).
+ *     The same 57-point ramp in RGBA16F (measured with separate multiply and add):
+ *     55 results equal llvmpipe's, 2 differ by 1/255.
  *
  * LOD (ES 3.0 §3.8.10.4-5): implicit LOD is computed once per 2x2 quad from the
  * coordinate registers of its lanes, as llvmpipe does (lp_build_rho): coarse
@@ -62,17 +71,30 @@
  * Cube maps: face selection of ES 3.0 table 3.21 (ties go to z, then x); seamless
  * filtering (ES 3.0 §3.8.10.1): a bilinear texel off the face is taken from the
  * adjacent face by re-projecting the texel centre's direction; a corner texel (off the
- * face in both directions) is the average of the three others, as ES recommends.
- * Measured: bilinear lookups all around a cube and over its poles equal Mesa's image.
- * The implicit LOD of a quad comes from the finite differences of the lanes' (s, t)
+ * face in both directions) is the average of the three others, as ES recommends, done
+ * on the weights as llvmpipe does (cube_corner_filter).  Measured: bilinear lookups all
+ * around a cube and over its poles equal Mesa's image, and so do the conformance
+ * suite's seamless cases fed llvmpipe's coordinates, except where llvmpipe applies its
+ * corner formula to a whole 8-lane vector because one lane has a corner (1/255 on a
+ * neighbouring pixel, 1 pixel at some seeds; pygl cannot know llvmpipe's lane groups).
+ * Face ties and the face (s, t) round as llvmpipe's (cube_face, cube_st).  The
+ * implicit LOD of a quad comes from the finite differences of the lanes' (s, t)
  * projected onto the face of its first lane.  DEVIATION: llvmpipe derives a cube's LOD
- * its own way (lp_build_cube_lookup); on the same all-around view the LODs differ by
- * 0.05 on average and by half a level at most, at oblique angles near face edges.
+ * analytically (lp_build_cube_lookup with need_derivs: the direction's quad
+ * differences through the quotient rule, d(s) = (d(sc) - sc d(ma) / ma) / (2 ma), at
+ * each pixel's own face, the quad taking its first pixel's rho); on the same
+ * all-around view the LODs differ by 0.05 on average and by half a level at most, at
+ * oblique angles near face edges.  That rule was tried here: on an oblique view fed
+ * llvmpipe's own directions, pixels on another mip level went from 108 to 79 of 2752,
+ * not to 0, and tests/test_texture_draw.py's all-around view (red 40 per level) went
+ * from at most 20 (mean 2.02) off to 22 (2.03), so some part of llvmpipe's rule is
+ * still unknown and the projected differences stay.
  *
- * Speed: the common lookup (2D, UNORM8, REPEAT / CLAMP_TO_EDGE, no offset, comparison
- * or anisotropy, any filter, any LOD mode) takes a fast path (pgl_tex_fast_path) that
- * computes the general path's results bit for bit, with the work per instruction done
- * once, a whole batch per pass and 4 lanes per SSE2 vector (see its section).
+ * Speed: the common lookups take fast paths (pgl_tex_fast_path) that compute the
+ * general path's results bit for bit, with the work per instruction done once and a
+ * whole batch per pass: 2D, UNORM8, REPEAT / CLAMP_TO_EDGE, no offset, comparison or
+ * anisotropy, any filter and LOD mode, 4 lanes per SSE2 vector; and cube maps, UNORM8,
+ * no comparison or anisotropy, any filter and LOD mode (see their sections).
  *
  * Safety: every coordinate goes through clamped float -> int conversions (NaN, inf and
  * huge values give an in-range index), every texel index is wrapped or clamped into its
@@ -85,6 +107,13 @@
 #include "pgl_texture.h"
 #if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
 #include <emmintrin.h>
+#endif
+/* GCC and Clang on x86-64 also build the cube filter for FMA3, chosen at run time
+ * (cube_fast_filter): llvmpipe's lerp is fused (lerp_fused). */
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__SSE2__) \
+    && !defined(PGL_TEX_NO_SSE2) && !defined(PGL_TEX_NO_FMA)
+#define PGL_TEX_FMA_DISPATCH 1
+#include <immintrin.h>
 #endif
 
 /* Bodies inlined where they are called: the per-target footprints (constant loop
@@ -112,6 +141,17 @@ static inline int32_t ifloor(float x)
     float c = clampf(x, -0x1p30f, 0x1p30f);
     int32_t i = (int32_t)c;            /* |c| <= 2^30: defined */
     return (float)i > c ? i - 1 : i;
+}
+
+/* x rounded to the nearest integer, ties to even (what SSE2's cvtps2dq does in the
+ * default rounding mode, and so llvmpipe's lp_build_iround), for |x| < 2^30: below 2^23
+ * adding and removing 2^23 leaves the rounded value (one IEEE rounding), above it every
+ * float is an integer already.  NaN -> 0. */
+static inline int32_t iround_even(float x)
+{
+    float c = clampf(x, -0x1p30f, 0x1p30f), m = c < 0.0f ? -0x1p23f : 0x1p23f;
+    float r = fabsf(c) < 0x1p23f ? (c + m) - m : c;
+    return c == c ? (int32_t)r : 0;
 }
 
 /* floor(x / 256) for any int32 x, without a branch or a shift of a negative value:
@@ -162,6 +202,18 @@ static float fast_log2(float x)
     float e = (float)(int32_t)((b >> 23) & 0xFF) - 127.0f;
     float m = f32((b & 0x7FFFFFu) | 0x3F800000u);
     return e + (m - 1.0f);
+}
+
+/* An 8-bit unorm value 0..255 as a float the way llvmpipe converts it, in its SoA
+ * sampler (the texels it filters in float) and for the results of its 8-bit AoS
+ * sampler alike (lp_build_unsigned_norm_to_float: the integer times the float nearest
+ * 1/255, which is not always the correctly rounded v / 255; ES 3.0 §2.1.6.1's c / 255
+ * within its precision).  Measured: 0.5 * a + 0.5 * b of two RGBA8 texels written to
+ * an RGBA8 framebuffer differed from Mesa by 1/255 on 256 of 1024 pixels with the
+ * division, on none with this. */
+static inline float unorm8_to_float(float v)
+{
+    return v * (1.0f / 255.0f);
 }
 
 /* ------------------------------------------------------------ instruction layout -- */
@@ -257,7 +309,7 @@ static void load_bits(const pgl_texture *t, const pgl_tex_level *L, int32_t x, i
     float v[4];
     load_float(t, L, x, y, z, v);
     for (int c = 0; c < 4; c++)
-        out[c] = t->texel == PGL_TEXEL_UNORM8 ? u32(v[c] / 255.0f) : u32(v[c]);
+        out[c] = t->texel == PGL_TEXEL_UNORM8 ? u32(unorm8_to_float(v[c])) : u32(v[c]);
 }
 
 /* ---------------------------------------------------------------------- wrapping -- */
@@ -275,17 +327,15 @@ static inline int32_t wrap_index(int32_t i, int32_t n, int32_t mode)
     }
 }
 
-/* The texel-space coordinate u = s * n + offset, with s first reduced by the wrap
- * mode's period (exact in float), or for CLAMP_TO_EDGE clamped to [-16, 16], which
- * changes no result (with |offset| <= 8 any s beyond lands past the same edge), so u
- * stays within +-(16n + 128) for any s and offset: the integer wrap above then gives
- * the ES result and the fixed-point math cannot overflow. */
+/* The texel-space coordinate u = s * n + offset, with s first reduced by REPEAT's
+ * period (exact in float), or for CLAMP_TO_EDGE clamped to [-16, 16], which changes no
+ * result (with |offset| <= 8 any s beyond lands past the same edge), so u stays within
+ * +-(16n + 128) for any s and offset: the integer wrap above then gives the ES result
+ * and the fixed-point math cannot overflow.  (MIRRORED_REPEAT: axis_mirrored.) */
 static inline float texel_coord(float s, int32_t n, int32_t mode, int32_t offset)
 {
     if (mode == PGL_GL_REPEAT)
         s = fract_f(s);
-    else if (mode == PGL_GL_MIRRORED_REPEAT)
-        s = 2.0f * fract_f(s * 0.5f);
     s = clampf(s, -16.0f, 16.0f);      /* also NaN -> -16 */
     return s * (float)n + (float)offset;
 }
@@ -308,7 +358,7 @@ static inline axis axis_linear(float u, int unorm8)
 {
     axis a;
     if (unorm8) {
-        int32_t fx = ifloor(u * 256.0f + 0.5f) - 128;   /* |u| <= 2^16: no overflow */
+        int32_t fx = iround_even(u * 256.0f) - 128;   /* clamped to 2^30: no overflow */
         a.i[0] = div256(fx);
         a.w8 = (int32_t)((uint32_t)fx & 255u);       /* fx - 256 * floor(fx / 256) */
         a.w = (float)a.w8 / 256.0f;
@@ -322,12 +372,47 @@ static inline axis axis_linear(float u, int unorm8)
     return a;
 }
 
+/* x rounded to an integer, ties to even (rintf in the default rounding mode, SSE4.1's
+ * roundps nearest), without a libm call: see iround_even.  NaN stays NaN. */
+static inline float round_even_f(float x)
+{
+    float m = x < 0.0f ? -0x1p23f : 0x1p23f;
+    return fabsf(x) < 0x1p23f ? (x + m) - m : x;
+}
+
+/* MIRRORED_REPEAT (ES 3.0 §3.8.10.2) as llvmpipe computes it (lp_build_coord_mirror and
+ * the MIRROR_REPEAT cases of lp_build_sample_wrap_linear / _nearest, lp_bld_sample_soa.c):
+ * the offset added as offset / n, m = |2 (s/2 - round(s/2))| in [0, 1] (round: ties to
+ * even; NaN -> 0), u = m n; nearest: min(trunc(u), n - 1); linear: x = u - 1/2, i0 =
+ * floor(x), weight x - i0, then i0 = max(i0, 0) and i1 = min(i0 + 1, n - 1) (mirroring
+ * the coordinate, not each texel index, reads the same texels; the float weights
+ * round as llvmpipe's do: the conformance suite's MIRRORED_REPEAT cases equal its
+ * images).  Every index lies in [0, n). */
+static axis axis_mirrored(float s, int32_t n, int32_t offset, int linear)
+{
+    if (offset)
+        s = s + (float)offset / (float)n;
+    float h = s * 0.5f, m = fabsf(2.0f * (h - round_even_f(h)));
+    float u = (m > 0.0f ? m : 0.0f) * (float)n;           /* NaN -> 0 */
+    axis a = { { 0, 0 }, 0.0f, 0 };
+    if (!linear) {
+        int32_t i = ifloor(u);                  /* u >= 0: trunc; clamped to 2^30 */
+        a.i[0] = i < n - 1 ? i : n - 1;
+        return a;
+    }
+    float x = u - 0.5f;
+    int32_t i0 = ifloor(x);
+    a.w = x - (float)i0;
+    a.i[0] = i0 > 0 ? i0 : 0;
+    a.i[1] = i0 + 1 < n - 1 ? i0 + 1 : n - 1;
+    return a;
+}
+
 /* ----------------------------------------------------------------- cube faces ---- */
 
-/* ES 3.0 table 3.21: face, sc, tc, ma of a direction.  Ties (ES leaves them open) go
- * to z, then x.  Exact ties between two axes (a direction on the diagonal of a face's
- * extension) are decided by the last bit of the interpolated coordinates, so no tie
- * rule makes two rasterizers agree there. */
+/* ES 3.0 table 3.21: face, sc, tc, |ma| of a direction.  Ties (ES leaves them open) go
+ * to z, then y, as llvmpipe breaks them (lp_build_cube_lookup: z if |z| >= max(|x|,
+ * |y|), else x only if |x| > |y|). */
 static int cube_face(const float r[3], float *sc, float *tc, float *ma)
 {
     float ax = fabsf(r[0]), ay = fabsf(r[1]), az = fabsf(r[2]);
@@ -337,7 +422,7 @@ static int cube_face(const float r[3], float *sc, float *tc, float *ma)
         *tc = -r[1];
         return r[2] >= 0 ? 4 : 5;
     }
-    if (ax >= ay) {
+    if (ax > ay) {
         *ma = ax;
         *sc = r[0] >= 0 ? -r[2] : r[2];
         *tc = -r[1];
@@ -347,6 +432,20 @@ static int cube_face(const float r[3], float *sc, float *tc, float *ma)
     *sc = r[0];
     *tc = r[1] >= 0 ? r[2] : -r[2];
     return r[1] >= 0 ? 2 : 3;
+}
+
+/* Table 3.21's sc, tc of a vector v on a given face (the linear part of cube_face:
+ * what a direction's derivative becomes on the face, |ma| held constant). */
+static void cube_face_vector(int face, const float v[3], float *sc, float *tc)
+{
+    switch (face) {
+    case 0: *sc = -v[2]; *tc = -v[1]; break;
+    case 1: *sc = v[2]; *tc = -v[1]; break;
+    case 2: *sc = v[0]; *tc = v[2]; break;
+    case 3: *sc = v[0]; *tc = -v[2]; break;
+    case 4: *sc = v[0]; *tc = -v[1]; break;
+    default: *sc = -v[0]; *tc = -v[1]; break;
+    }
 }
 
 /* The direction of face coordinates (sc, tc) at |ma| = 1: the inverse of the table. */
@@ -362,13 +461,16 @@ static void cube_dir(int face, float sc, float tc, float r[3])
     }
 }
 
-/* (s, t) in [0, 1] of the face the direction selects. */
+/* (s, t) in [0, 1] of the face the direction selects, rounded as llvmpipe computes
+ * them (lp_build_cube_lookup: sc * (0.5 / |ma|) + 0.5, a separate multiply and add;
+ * 0.5 for a zero direction). */
 static int cube_st(const float r[3], float *s, float *t)
 {
     float sc, tc, ma;
     int face = cube_face(r, &sc, &tc, &ma);
-    *s = 0.5f * (sc / ma + 1.0f);
-    *t = 0.5f * (tc / ma + 1.0f);
+    float h = ma > 0.0f ? 0.5f / ma : 0.0f;
+    *s = sc * h + 0.5f;
+    *t = tc * h + 0.5f;
     return face;
 }
 
@@ -453,13 +555,23 @@ static inline int unorm8_path(const pgl_texture *t, const lookup *q)
            && aos_lod_ok(t, q->lane_lod);
 }
 
+/* The float lerp of llvmpipe's SoA sampler: lp_build_lerp is lp_build_mad(w, b - a, a),
+ * an llvm.fmuladd, which LLVM fuses into one FMA on a CPU that has it (the reference
+ * machine does: x86-64 with FMA3), so a + w (b - a) rounded once.  Measured: the
+ * conformance suite's MIRRORED_REPEAT linear case, fed llvmpipe's own coordinates,
+ * went from 24 pixels 1/255 off (separate multiply and add) to equal. */
+static inline float lerp_fused(float a, float b, float w)
+{
+    return fmaf(w, b - a, a);
+}
+
 static inline float lerp(int unorm8, float a, float b, const axis *ax)
 {
     if (unorm8) {
         int32_t ia = (int32_t)a, ib = (int32_t)b;
         return (float)(ia + div256((ib - ia) * ax->w8 + 128));
     }
-    return a + ax->w * (b - a);
+    return lerp_fused(a, b, ax->w);
 }
 
 /* One texel of the footprint: wrapped (or, on a cube, moved to its face), loaded,
@@ -476,6 +588,9 @@ static inline void footprint_texel(const pgl_texture *t, const pgl_tex_level *L,
                                     : wrap_index(z, L->depth, PGL_GL_CLAMP_TO_EDGE);
     }
     load_float(t, L, x, y, z, out);
+    if (t->texel == PGL_TEXEL_UNORM8 && !unorm8_path(t, q))
+        for (int c = 0; c < 4; c++)
+            out[c] = unorm8_to_float(out[c]);
     if (q->shadow && t->compare_mode == PGL_GL_COMPARE_REF_TO_TEXTURE) {
         out[0] = compare(t->compare_func, q->ref, out[0]);
         out[1] = out[2] = 0.0f;
@@ -485,18 +600,35 @@ static inline void footprint_texel(const pgl_texture *t, const pgl_tex_level *L,
 
 /* ES 3.0 §3.8.10.1's recommendation for a bilinear footprint at a cube corner: the
  * texel off the face in both directions (no face has it) is the average of the three
- * others (llvmpipe does the same). */
-static void cube_corner(int32_t n, const axis a[3], float tex[2][2][4])
+ * others.  llvmpipe does it on the weights (lp_build_sample_image_linear's
+ * accurate_cube_corners, lp_bld_sample_soa.c): the bilinear weights w00 = (1 - s)(1 - t),
+ * w01 = s (1 - t), w10 = (1 - s) t, w11 = s t, a third of the corner's added to each of
+ * the three others, the corner's 0, and the value w00 t00 + w01 t01 + w10 t10 + w11 t11
+ * (separate multiplies and adds); so does this.  Measured: the conformance suite's
+ * past-the-edges bilinear cube case, fed llvmpipe's coordinates, had its one corner
+ * pixel 1/255 off with the averaged texel, none with this.  Returns 0 (out untouched)
+ * when the footprint has no corner: the lerps filter it then. */
+static int cube_corner_filter(int32_t n, const axis a[2], const float tex[2][2][4],
+                              float out[4])
 {
+    int x_off = a[0].i[0] < 0 || a[0].i[1] > n - 1;
+    int y_off = a[1].i[0] < 0 || a[1].i[1] > n - 1;
+    if (!x_off || !y_off)
+        return 0;
+    int cx = a[0].i[0] < 0 ? 0 : 1, cy = a[1].i[0] < 0 ? 0 : 1;
+    float s = a[0].w, t = a[1].w, wx0 = 1.0f - s, wy0 = 1.0f - t;
+    float w[2][2] = { { wx0 * wy0, s * wy0 }, { wx0 * t, s * t } };
+    float third = w[cy][cx] * (1.0f / 3.0f);
     for (int y = 0; y < 2; y++)
-        for (int x = 0; x < 2; x++) {
-            int32_t i = a[0].i[x], j = a[1].i[y];
-            if ((i >= 0 && i < n) || (j >= 0 && j < n))
-                continue;
-            for (int c = 0; c < 4; c++)
-                tex[y][x][c] = (tex[y][1 - x][c] + tex[1 - y][x][c] + tex[1 - y][1 - x][c])
-                               / 3.0f;
-        }
+        for (int x = 0; x < 2; x++)
+            w[y][x] = y == cy && x == cx ? 0.0f : w[y][x] + third;
+    for (int c = 0; c < 4; c++) {
+        float v = w[0][0] * tex[0][0][c];
+        v = w[0][1] * tex[0][1][c] + v;
+        v = w[1][0] * tex[1][0][c] + v;
+        out[c] = w[1][1] * tex[1][1][c] + v;
+    }
+    return 1;
 }
 
 /* Filters level L: NEAREST or LINEAR (ES 3.0 §3.8.10.2-3) over 2 or 3 dimensions. */
@@ -514,6 +646,10 @@ static void sample_level(const pgl_texture *t, const pgl_tex_level *L, const loo
                               cube ? PGL_GL_CLAMP_TO_EDGE : t->wrap_t, t->wrap_r };
     axis a[3];
     for (int k = 0; k < dims; k++) {
+        if (wrap[k] == PGL_GL_MIRRORED_REPEAT) {
+            a[k] = axis_mirrored(q->c[k], size[k], q->off[k], linear);
+            continue;
+        }
         float u = texel_coord(q->c[k], size[k], wrap[k], q->off[k]);
         a[k] = linear ? axis_linear(u, unorm8) : axis_nearest(u);
     }
@@ -534,8 +670,8 @@ static void sample_level(const pgl_texture *t, const pgl_tex_level *L, const loo
         for (int y = 0; y < 2; y++)
             for (int x = 0; x < 2; x++)
                 footprint_texel(t, L, q, a[0].i[x], a[1].i[y], a[2].i[z], tex[z][y][x]);
-    if (cube)
-        cube_corner(L->width, a, tex[0]);
+    if (cube && cube_corner_filter(L->width, a, tex[0], out))
+        return;
     for (int c = 0; c < 4; c++) {
         float zv[2];
         for (int z = 0; z < nz; z++)
@@ -680,26 +816,35 @@ static inline void lane_lookup(const uint32_t *regs, const uint32_t *w, int l, l
 }
 
 /* Where a lookup samples: its LOD and, for anisotropic filtering, n > 1 samples spread
- * along `major` (the longer derivative vector, in normalized coordinates). */
+ * along `major` (the longer derivative vector, in the coordinates the lookup filters:
+ * normalized s, t (, r); a cube's face s, t). */
 typedef struct {
     float lambda;
     int32_t n;
-    float major[2];
+    float major[3];
 } footprint;
 
 /* EXT_texture_filter_anisotropic, with the footprint approximation its specification
  * suggests: N = min(ceil(Pmax / Pmin), max anisotropy) samples evenly spaced along the
  * major axis of the pixel's footprint, each at lambda = log2(Pmax / N), averaged.
- * Applied to 2D and 2D array lookups; DEVIATION: llvmpipe's own anisotropic filter
- * (lp_bld_sample.c) weights its samples differently, so results differ within the
- * filter's blur.  Without anisotropy this is lod_from_derivs. */
-TEX_INLINE footprint make_footprint(const pgl_texture *t, int target, const float dx[3],
+ * Pmax and Pmin are the lengths of the two texel-space derivative vectors over the
+ * dims axes the LOD uses (2D and 2D array: s, t; 3D: s, t, r; a cube: the face's s, t,
+ * or for textureGrad the direction's 3 components, see grad_footprint).  Every target
+ * takes it; DEVIATION: llvmpipe's own anisotropic filter (lp_build_sample_aniso,
+ * lp_bld_sample_soa.c) weights its samples differently and handles only 2D-like
+ * targets, so results differ within the filter's blur.  Without anisotropy this is
+ * lod_from_derivs. */
+TEX_INLINE footprint make_footprint(const pgl_texture *t, const float dx[3],
                                    const float dy[3], int dims, const float size[3])
 {
-    footprint f = { lod_from_derivs(dx, dy, dims), 1, { 0.0f, 0.0f } };
-    if (!(t->max_anisotropy > 1.0f) || (target != PGL_TEX_2D && target != PGL_TEX_2D_ARRAY))
+    footprint f = { lod_from_derivs(dx, dy, dims), 1, { 0.0f, 0.0f, 0.0f } };
+    if (!(t->max_anisotropy > 1.0f))
         return f;
-    float xx = dx[0] * dx[0] + dx[1] * dx[1], yy = dy[0] * dy[0] + dy[1] * dy[1];
+    float xx = 0.0f, yy = 0.0f;
+    for (int k = 0; k < dims; k++) {
+        xx += dx[k] * dx[k];
+        yy += dy[k] * dy[k];
+    }
     float pmax2 = fmax_nan(xx, yy), pmin2 = fminf(xx, yy);
     float limit = clampf(floorf(t->max_anisotropy), 1.0f, 16.0f);
     float ratio = pmin2 > 0.0f ? sqrtf(pmax2 / pmin2) : limit;   /* NaN -> limit below */
@@ -709,8 +854,8 @@ TEX_INLINE footprint make_footprint(const pgl_texture *t, int target, const floa
     const float *d = xx >= yy ? dx : dy;
     f.n = n;
     f.lambda = 0.5f * fast_log2(pmax2 / (float)(n * n));
-    f.major[0] = d[0] / size[0];
-    f.major[1] = d[1] / size[1];
+    for (int k = 0; k < dims; k++)
+        f.major[k] = d[k] / size[k];
     return f;
 }
 
@@ -737,7 +882,7 @@ TEX_INLINE footprint quad_footprint_of(const pgl_texture *t, const uint32_t *reg
         dx[k] = (c1[k] - c0[k]) * size[k];
         dy[k] = (c2[k] - c0[k]) * size[k];
     }
-    return make_footprint(t, target, dx, dy, dims, size);
+    return make_footprint(t, dx, dy, dims, size);
 }
 
 /* quad_footprint_of, specialised per target (the loops then have constant counts). */
@@ -754,27 +899,41 @@ static footprint quad_footprint(const pgl_texture *t, const uint32_t *regs,
 
 /* textureGrad: the footprint of lane l from its gradient registers.  A cube's gradients
  * are of the direction: d(s)/d(x) ~ d(sc)/(2|ma|), the derivative of |ma| neglected,
- * each of the 3 components scaled by the face size. */
+ * each of the 3 components scaled by the face size; an anisotropic footprint's major
+ * axis (then a direction gradient) becomes face s, t the same way: table 3.21's sc, tc
+ * of the lane's face taken of the vector, over 2|ma|. */
 static footprint grad_footprint(const pgl_texture *t, const uint32_t *regs,
                                 const uint32_t *w, int l)
 {
-    int target = (int)(w[3] & 3u), dims = grad_dims(target);
+    int target = (int)(w[3] & 3u), dims = grad_dims(target), face = 0;
     const uint32_t *g = regs + (size_t)w[5] * PGL_LANES + (size_t)l;
-    float size[3], dx[3], dy[3];
+    float size[3], dx[3], dy[3], ma = 1.0f;
     base_size(t, size);
     if (target == PGL_TEX_CUBE) {
-        float r[3], sc, tc, ma;
+        float r[3], sc, tc;
         const uint32_t *c = regs + (size_t)w[4] * PGL_LANES + (size_t)l;
         for (int k = 0; k < 3; k++)
             r[k] = f32(c[(size_t)k * PGL_LANES]);
-        cube_face(r, &sc, &tc, &ma);
+        face = cube_face(r, &sc, &tc, &ma);
         size[0] = size[1] = size[2] = size[0] * 0.5f / ma;
     }
     for (int k = 0; k < dims; k++) {
         dx[k] = f32(g[(size_t)k * PGL_LANES]) * size[k];
         dy[k] = f32(g[(size_t)(dims + k) * PGL_LANES]) * size[k];
     }
-    return make_footprint(t, target, dx, dy, dims, size);
+    footprint f = make_footprint(t, dx, dy, dims, size);
+    if (target == PGL_TEX_CUBE && f.n > 1) {
+        /* major is the direction gradient (make_footprint divided the scale out):
+           its sc, tc on the lane's face, over 2|ma| */
+        float v[3], sc, tc;
+        for (int k = 0; k < 3; k++)
+            v[k] = f.major[k];
+        cube_face_vector(face, v, &sc, &tc);
+        f.major[0] = sc * 0.5f / ma;
+        f.major[1] = tc * 0.5f / ma;
+        f.major[2] = 0.0f;
+    }
+    return f;
 }
 
 /* --------------------------------------------------------------- instructions --- */
@@ -834,18 +993,17 @@ static void tex_lane(const pgl_texture *t, uint32_t *regs, const uint32_t *w, in
         for (int32_t i = 0; i < fp->n; i++) {
             float k = ((float)i + 0.5f) / (float)fp->n - 0.5f, s[4];
             lookup qi = q;
-            qi.c[0] = q.c[0] + k * fp->major[0];
-            qi.c[1] = q.c[1] + k * fp->major[1];
+            for (int a = 0; a < 3; a++)     /* major[2] is 0 but for 3D */
+                qi.c[a] = q.c[a] + k * fp->major[a];
             sample_lod(t, &qi, lambda, s);
             for (int c = 0; c < 4; c++)
                 v[c] += s[c] / (float)fp->n;
         }
     }
-    int unorm8 = t->texel == PGL_TEXEL_UNORM8
-                 && !(q.shadow && t->compare_mode == PGL_GL_COMPARE_REF_TO_TEXTURE);
+    int unorm8 = unorm8_path(t, &q);
     uint32_t bits[4];
     for (int c = 0; c < 4; c++)
-        bits[c] = u32(unorm8 ? v[c] / 255.0f : v[c]);   /* 0..255 -> [0, 1] */
+        bits[c] = u32(unorm8 ? unorm8_to_float(v[c]) : v[c]);   /* 0..255 -> [0, 1] */
     store4(regs, w[1], l, bits);
 }
 
@@ -856,7 +1014,7 @@ static void quad_footprints(const pgl_texture *t, const uint32_t *regs, const ui
 {
     uint32_t mode = w[3] & PGL_TEX_LOD_MASK;
     const uint32_t *e = regs + (size_t)w[5] * PGL_LANES;
-    footprint quad = { 0.0f, 1, { 0.0f, 0.0f } };
+    footprint quad = { 0.0f, 1, { 0.0f, 0.0f, 0.0f } };
     switch (mode) {
     case PGL_TEX_LOD_IMPLICIT:
         quad = quad_footprint(t, regs, w, q0, n);
@@ -929,11 +1087,7 @@ static int fast2d_init(const pgl_texture *t, uint32_t b, fast2d *f)
     return 1;
 }
 
-int pgl_tex_fast_path(const pgl_texture *t, uint32_t b)
-{
-    fast2d f;
-    return usable(t) && fast2d_init(t, b, &f);
-}
+
 
 /* The texel at byte offset x + y of a level (x = 4 * column, y = 4 * width * row, both
  * in range) as R, B, G, A in the 16-bit fields 0, 1, 2, 3 of a word (the bytes
@@ -1029,9 +1183,8 @@ TEX_INLINE void fast_axis(const uint32_t *s, const int32_t *size, const int32_t 
     }
     x = _mm_min_ps(_mm_max_ps(x, _mm_set1_ps(-16.0f)), _mm_set1_ps(16.0f));
     __m128 u = _mm_add_ps(_mm_mul_ps(x, _mm_cvtepi32_ps(n)), _mm_setzero_ps());
-    __m128i fx = _mm_sub_epi32(
-        ifloor4(_mm_add_ps(_mm_mul_ps(u, _mm_set1_ps(256.0f)), _mm_set1_ps(0.5f))),
-        _mm_set1_epi32(128));
+    __m128i fx = _mm_sub_epi32(_mm_cvtps_epi32(_mm_mul_ps(u, _mm_set1_ps(256.0f))),
+                               _mm_set1_epi32(128));             /* iround_even */
     __m128i lin = _mm_loadu_si128((const __m128i *)linear);
     __m128i il = _mm_sub_epi32(                                  /* div256 */
         _mm_srli_epi32(_mm_add_epi32(fx, _mm_set1_epi32((int32_t)0x80000000u)), 8),
@@ -1061,7 +1214,7 @@ TEX_INLINE void fast_axis(const uint32_t *s, const int32_t *size, const int32_t 
         int32_t bytes = 4 * (row ? row[k] : 1);
         float x = repeat ? fract_f(f32(s[k])) : f32(s[k]);
         float u = clampf(x, -16.0f, 16.0f) * (float)size[k] + 0.0f;
-        int32_t fx = ifloor(u * 256.0f + 0.5f) - 128;
+        int32_t fx = iround_even(u * 256.0f) - 128;
         int32_t i = linear[k] ? div256(fx) : ifloor(u);
         i0[k] = fast_wrap(i, size[k], repeat) * bytes;
         i1[k] = fast_wrap(i + 1, size[k], repeat) * bytes;
@@ -1113,21 +1266,21 @@ static void fast_pass(const fast2d *f, fast_batch *b, int n, int uniform, int pa
 }
 
 /* The filtered values of lanes 0..n-1 (R, B, G, A in 16-bit fields) as the floats
- * v / 255.0f (tex_lane's conversion) in rows d .. d + 3; with SSE2, 4 lanes at a time
- * (a 16-bit transpose, then divps: the same IEEE division). */
+ * unorm8_to_float(v) (tex_lane's conversion) in rows d .. d + 3; with SSE2, 4 lanes at
+ * a time (a 16-bit transpose, then mulps: the same IEEE product). */
 static inline void fast_store_lane(uint32_t *d, uint64_t v, int l)
 {
-    d[l] = u32((float)(v & 0xFF) / 255.0f);
-    d[PGL_LANES + l] = u32((float)((v >> 32) & 0xFF) / 255.0f);
-    d[2 * PGL_LANES + l] = u32((float)((v >> 16) & 0xFF) / 255.0f);
-    d[3 * PGL_LANES + l] = u32((float)((v >> 48) & 0xFF) / 255.0f);
+    d[l] = u32(unorm8_to_float((float)(v & 0xFF)));
+    d[PGL_LANES + l] = u32(unorm8_to_float((float)((v >> 32) & 0xFF)));
+    d[2 * PGL_LANES + l] = u32(unorm8_to_float((float)((v >> 16) & 0xFF)));
+    d[3 * PGL_LANES + l] = u32(unorm8_to_float((float)((v >> 48) & 0xFF)));
 }
 
 static void fast_store(uint32_t *d, const uint64_t *v, int n)
 {
     int l = 0;
 #if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
-    const __m128 k255 = _mm_set1_ps(255.0f);
+    const __m128 k = _mm_set1_ps(1.0f / 255.0f);
     const __m128i zero = _mm_setzero_si128();
     for (; l + 4 <= n; l += 4) {
         __m128i x = _mm_loadu_si128((const __m128i *)&v[l]);        /* lanes l, l+1 */
@@ -1138,7 +1291,7 @@ static void fast_store(uint32_t *d, const uint64_t *v, int n)
                           _mm_unpackhi_epi16(rb, zero), _mm_unpackhi_epi16(ga, zero) };
         for (int c = 0; c < 4; c++)
             _mm_storeu_ps((float *)&d[c * PGL_LANES + l],
-                          _mm_div_ps(_mm_cvtepi32_ps(ch[c]), k255));
+                          _mm_mul_ps(_mm_cvtepi32_ps(ch[c]), k));
     }
 #endif
     for (; l < n; l++)
@@ -1189,6 +1342,42 @@ static void fast_quad_lambdas(const pgl_texture *t, const uint32_t *regs, const 
         lambda[q] = quad_footprint(t, regs, w, 4 * q, n).lambda;
 }
 
+/* The levels of lanes 0..n-1 (tex_lane's clamp and pick_levels) from the unclamped
+ * lambdas of their footprints fp or, for an implicit LOD (fp NULL), of their quads
+ * (quad: computed here by quad_lambdas).  *uniform stays 1 when every lane has the
+ * pick of lane 0; *blend becomes 1 when a lane blends two. */
+typedef void quad_lambdas_fn(const pgl_texture *t, const uint32_t *regs, const uint32_t *w,
+                             int n, float *lambda);
+
+static void batch_picks(const pgl_texture *t, const uint32_t *regs, const uint32_t *w,
+                        int n, const footprint *fp, quad_lambdas_fn *quad_lambdas,
+                        mip_pick *picks, int *uniform, int *blend)
+{
+    float lambdas[PGL_LANES];
+    int shift = fp ? 0 : 2;            /* a lambda per lane, or per quad */
+    if (fp)
+        for (int l = 0; l < n; l++)
+            lambdas[l] = fp[l].lambda;
+    else
+        quad_lambdas(t, regs, w, n, lambdas);
+    float lambda = clampf(lambdas[0], t->min_lod, t->max_lod);
+    mip_pick m = pick_levels(t, lambda);
+    const mip_pick m0 = m;
+    for (int l = 0; l < n; l++) {     /* a quad's lanes share a LOD: one pick per quad */
+        if (l > 0 && (l & ((1 << shift) - 1)) == 0) {
+            float next = clampf(lambdas[l >> shift], t->min_lod, t->max_lod);
+            if (u32(next) != u32(lambda)) {
+                lambda = next;
+                m = pick_levels(t, lambda);
+                *uniform &= m.d[0] == m0.d[0] && m.d[1] == m0.d[1] && m.n == m0.n
+                            && m.linear == m0.linear && m.w8 == m0.w8;
+            }
+        }
+        *blend |= m.n == 2;
+        picks[l] = m;                 /* stores only: no copy through memory */
+    }
+}
+
 /* tex_lane's UNORM8 2D case for lanes 0..n-1, given their footprints (NULL: an
  * implicit LOD, computed here per quad). */
 static void fast_run(const pgl_texture *t, const fast2d *f, uint32_t *regs,
@@ -1206,25 +1395,7 @@ static void fast_run(const pgl_texture *t, const fast2d *f, uint32_t *regs,
         b->s = b->st[0];
         b->t = b->st[1];
     }
-    float quad[PGL_LANES / 4];
-    if (!fp)
-        fast_quad_lambdas(t, regs, w, n, quad);
-    float lambda = clampf(fp ? fp[0].lambda : quad[0], t->min_lod, t->max_lod);
-    mip_pick m = pick_levels(t, lambda);
-    const mip_pick m0 = m;
-    for (int l = 0; l < n; l++) {     /* a quad's lanes share a LOD: one pick per quad */
-        if (l > 0 && (fp || (l & 3) == 0)) {
-            float next = clampf(fp ? fp[l].lambda : quad[l >> 2], t->min_lod, t->max_lod);
-            if (u32(next) != u32(lambda)) {
-                lambda = next;
-                m = pick_levels(t, lambda);
-                uniform &= m.d[0] == m0.d[0] && m.d[1] == m0.d[1] && m.n == m0.n
-                           && m.linear == m0.linear && m.w8 == m0.w8;
-            }
-        }
-        blend |= m.n == 2;
-        b->m[l] = m;                  /* stores only: no copy through memory */
-    }
+    batch_picks(t, regs, w, n, fp, fast_quad_lambdas, b->m, &uniform, &blend);
     fast_pass(f, b, n, uniform, 0, b->v);
     if (blend) {
         fast_pass(f, b, n, uniform, 1, b->v2);
@@ -1235,6 +1406,277 @@ static void fast_run(const pgl_texture *t, const fast2d *f, uint32_t *regs,
         }
     }
     fast_store(regs + (size_t)w[1] * PGL_LANES, b->v, n);
+}
+
+/* ---------------------------------------------------------- UNORM8 cube fast path -- */
+
+/* The common cube lookup (UNORM8, no shadow or anisotropy, any filter, any LOD mode:
+ * pgl_tex_fast_path) computes what the general path computes, bit for bit
+ * (tests/test_texture_speed_paths.py compares them): the face and (s, t) of 4 lanes at
+ * once (cube_st's operations as vector selects), the LOD and levels as the general
+ * path picks them (quad_footprint, quad_footprints, pick_levels), then per lane the
+ * footprint of sample_level: a texel on the lane's face (every texel but those of the
+ * lanes within half a texel of an edge) is one unchecked load of a level whose bounds
+ * were checked when the instruction started; a texel off the face goes through
+ * cube_texel and cube_corner_filter as in the general path.  The fused lerps run on the
+ * four channels of a texel at once (SSE2, FMA3 where the CPU has it: the same
+ * correctly rounded operation per channel as lerp_fused). */
+
+typedef struct {
+    fast_level levels[PGL_MAX_TEXTURE_LEVELS];    /* width = height = n, 6 faces */
+} fastcube;
+
+/* The texture of a TEX instruction with flags b takes the cube fast path (the caller
+ * has checked usable()); fills f.  Each level holds 6 faces of n x n texels. */
+static int fastcube_init(const pgl_texture *t, uint32_t b, fastcube *f)
+{
+    if ((b & 3u) != PGL_TEX_CUBE || (b & (PGL_TEX_SHADOW | PGL_TEX_OFFSET))
+        || t->texel != PGL_TEXEL_UNORM8 || t->max_anisotropy > 1.0f)
+        return 0;
+    for (int32_t k = 0; k < t->nlevels; k++) {
+        const pgl_tex_level *L = &t->levels[k];
+        if (!level_ok(L) || L->width != L->height || L->width > 1 << 14 || L->depth < 6
+            || (uint64_t)L->width * (uint64_t)L->width * 24u > (uint64_t)L->size)
+            return 0;
+        f->levels[k].data = L->data;
+        f->levels[k].width = f->levels[k].height = L->width;
+    }
+    return 1;
+}
+
+/* Four float channels: one SSE2 vector, or an array filtered channel by channel. */
+#if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
+typedef __m128 vec4f;
+
+static inline vec4f v4_byte_texel(const uint8_t *p)           /* unorm8_to_float */
+{
+    uint32_t v;
+    memcpy(&v, p, sizeof v);
+    const __m128i zero = _mm_setzero_si128();
+    __m128i x = _mm_unpacklo_epi8(_mm_cvtsi32_si128((int32_t)v), zero);
+    return _mm_mul_ps(_mm_cvtepi32_ps(_mm_unpacklo_epi16(x, zero)),
+                      _mm_set1_ps(1.0f / 255.0f));
+}
+
+static inline vec4f v4_load(const float *p) { return _mm_loadu_ps(p); }
+
+static inline vec4f v4_lerp(vec4f a, vec4f b, float w)       /* lerp_fused */
+{
+    float x[4], y[4];
+    _mm_storeu_ps(x, a);
+    _mm_storeu_ps(y, b);
+    for (int c = 0; c < 4; c++)
+        x[c] = lerp_fused(x[c], y[c], w);
+    return _mm_loadu_ps(x);
+}
+
+static inline void v4_store(uint32_t *d, int l, vec4f v)
+{
+    float q[4];
+    _mm_storeu_ps(q, v);
+    for (int c = 0; c < 4; c++)
+        d[(size_t)c * PGL_LANES + (size_t)l] = u32(q[c]);
+}
+#else
+typedef struct { float c[4]; } vec4f;
+
+static inline vec4f v4_byte_texel(const uint8_t *p)
+{
+    vec4f v;
+    for (int c = 0; c < 4; c++)
+        v.c[c] = unorm8_to_float((float)p[c]);
+    return v;
+}
+
+static inline vec4f v4_load(const float *p)
+{
+    vec4f v;
+    memcpy(v.c, p, sizeof v.c);
+    return v;
+}
+
+static inline vec4f v4_lerp(vec4f a, vec4f b, float w)
+{
+    for (int c = 0; c < 4; c++)
+        a.c[c] = lerp_fused(a.c[c], b.c[c], w);
+    return a;
+}
+
+static inline void v4_store(uint32_t *d, int l, vec4f v)
+{
+    for (int c = 0; c < 4; c++)
+        d[(size_t)c * PGL_LANES + (size_t)l] = u32(v.c[c]);
+}
+#endif
+
+/* Texel (x, y) of face z of a checked cube level (all three in range). */
+static inline vec4f cube_fast_texel(const fast_level *L, int32_t x, int32_t y, int32_t z)
+{
+    size_t n = (size_t)(uint32_t)L->width;
+    return v4_byte_texel(L->data + (((size_t)(uint32_t)z * n + (size_t)(uint32_t)y) * n
+                                    + (size_t)(uint32_t)x) * 4u);
+}
+
+/* sample_level's cube case on level L at face coordinates (s, t) of face z: its
+ * texel_coord (CLAMP_TO_EDGE, no offset), axis_nearest / axis_linear in float,
+ * cube_texel for a texel off the face, cube_corner_filter, the float lerps. */
+typedef vec4f v4_lerp_fn(vec4f a, vec4f b, float w);
+
+TEX_INLINE vec4f cube_fast_level(const fast_level *L, float s, float t, int32_t z,
+                                 int linear, v4_lerp_fn *v4_lerp)
+{
+    int32_t n = L->width;
+    float u = clampf(s, -16.0f, 16.0f) * (float)n + 0.0f;
+    float v = clampf(t, -16.0f, 16.0f) * (float)n + 0.0f;
+    if (!linear) {
+        int32_t x = ifloor(u), y = ifloor(v);
+        cube_texel(n, &x, &y, &z);
+        return cube_fast_texel(L, x, y, z);
+    }
+    axis a[3] = { axis_linear(u, 0), axis_linear(v, 0), { { z, 0 }, 0.0f, 0 } };
+    vec4f tex[2][2];
+    if (a[0].i[0] >= 0 && a[0].i[1] < n && a[1].i[0] >= 0 && a[1].i[1] < n) {
+        for (int y = 0; y < 2; y++)
+            for (int x = 0; x < 2; x++)
+                tex[y][x] = cube_fast_texel(L, a[0].i[x], a[1].i[y], z);
+    } else {
+        float f[2][2][4];
+        for (int y = 0; y < 2; y++)
+            for (int x = 0; x < 2; x++) {
+                int32_t xi = a[0].i[x], yi = a[1].i[y], zi = z;
+                cube_texel(n, &xi, &yi, &zi);
+                vec4f texel = cube_fast_texel(L, xi, yi, zi);
+                memcpy(f[y][x], &texel, sizeof f[y][x]);
+            }
+        float corner[4];
+        if (cube_corner_filter(n, a, f, corner))
+            return v4_load(corner);
+        for (int y = 0; y < 2; y++)
+            for (int x = 0; x < 2; x++)
+                tex[y][x] = v4_load(f[y][x]);
+    }
+    return v4_lerp(v4_lerp(tex[0][0], tex[0][1], a[0].w),
+                   v4_lerp(tex[1][0], tex[1][1], a[0].w), a[1].w);
+}
+
+/* cube_st of lanes 0..n-1 (coordinate rows c): with SSE2 4 lanes at a time, table
+ * 3.21's choices as selects (the same compares, negations and divisions). */
+static void cube_fast_faces(const uint32_t *c, int n, float *s, float *t, int32_t *face)
+{
+    int l = 0;
+#if defined(__SSE2__) && !defined(PGL_TEX_NO_SSE2)
+    const __m128 sign = _mm_set1_ps(-0.0f), zero = _mm_setzero_ps();
+    for (; l + 4 <= n; l += 4) {
+        __m128 r[3], a[3], neg[3], pos[3];
+        for (int k = 0; k < 3; k++) {
+            r[k] = _mm_castsi128_ps(
+                _mm_loadu_si128((const __m128i *)&c[(size_t)k * PGL_LANES + (size_t)l]));
+            a[k] = _mm_andnot_ps(sign, r[k]);
+            neg[k] = _mm_xor_ps(r[k], sign);
+            pos[k] = _mm_cmpge_ps(r[k], zero);
+        }
+        __m128 zm = _mm_and_ps(_mm_cmpge_ps(a[2], a[0]), _mm_cmpge_ps(a[2], a[1]));
+        __m128 xm = _mm_andnot_ps(zm, _mm_cmpgt_ps(a[0], a[1]));
+        __m128 ym = _mm_andnot_ps(_mm_or_ps(zm, xm), _mm_castsi128_ps(_mm_set1_epi32(-1)));
+#define SEL(m, x, y) _mm_or_ps(_mm_and_ps(m, x), _mm_andnot_ps(m, y))
+        __m128 ma = SEL(zm, a[2], SEL(xm, a[0], a[1]));
+        __m128 sc = SEL(zm, SEL(pos[2], r[0], neg[0]),
+                        SEL(xm, SEL(pos[0], neg[2], r[2]), r[0]));
+        __m128 tc = SEL(ym, SEL(pos[1], r[2], neg[2]), neg[1]);
+        __m128 p = SEL(zm, pos[2], SEL(xm, pos[0], pos[1]));
+#undef SEL
+        __m128i f = _mm_or_si128(_mm_and_si128(_mm_castps_si128(zm), _mm_set1_epi32(4)),
+                                 _mm_and_si128(_mm_castps_si128(ym), _mm_set1_epi32(2)));
+        f = _mm_add_epi32(f, _mm_andnot_si128(_mm_castps_si128(p), _mm_set1_epi32(1)));
+        _mm_storeu_si128((__m128i *)&face[l], f);
+        const __m128 half = _mm_set1_ps(0.5f);
+        __m128 h = _mm_and_ps(_mm_cmpgt_ps(ma, zero), _mm_div_ps(half, ma));
+        _mm_storeu_ps(&s[l], _mm_add_ps(_mm_mul_ps(sc, h), half));
+        _mm_storeu_ps(&t[l], _mm_add_ps(_mm_mul_ps(tc, h), half));
+    }
+#endif
+    for (; l < n; l++) {
+        float r[3];
+        for (int k = 0; k < 3; k++)
+            r[k] = f32(c[(size_t)k * PGL_LANES + (size_t)l]);
+        face[l] = cube_st(r, &s[l], &t[l]);
+    }
+}
+
+/* The filtered values of lanes 0..n-1 (picks m, face coordinates s, t) into rows
+ * d .. d + 3, with the fused lerp v4_lerp. */
+TEX_INLINE void cube_fast_filter_with(const fastcube *f, const mip_pick *m, const float *s,
+                                      const float *t, const int32_t *face, int n,
+                                      uint32_t *d, v4_lerp_fn *v4_lerp)
+{
+    for (int l = 0; l < n; l++) {
+        const fast_level *L0 = &f->levels[m[l].d[0]], *L1 = &f->levels[m[l].d[1]];
+        vec4f v = cube_fast_level(L0, s[l], t[l], face[l], m[l].linear, v4_lerp);
+        if (m[l].n == 2)
+            v = v4_lerp(v, cube_fast_level(L1, s[l], t[l], face[l], m[l].linear, v4_lerp),
+                        m[l].w);
+        v4_store(d, l, v);
+    }
+}
+
+/* lerp_fused's fmaf is a libm call where the compiler may not use the FMA instruction:
+ * with PGL_TEX_FMA_DISPATCH the filter is also built for FMA3 (one vfmadd per lerp of
+ * 4 channels, the same correctly rounded fused result) and chosen at run time. */
+#ifdef PGL_TEX_FMA_DISPATCH
+__attribute__((target("fma"), always_inline)) static inline vec4f
+v4_lerp_fma(vec4f a, vec4f b, float w)
+{
+    return _mm_fmadd_ps(_mm_set1_ps(w), _mm_sub_ps(b, a), a);
+}
+
+__attribute__((target("fma"))) static void
+cube_fast_filter_fma(const fastcube *f, const mip_pick *m, const float *s, const float *t,
+                     const int32_t *face, int n, uint32_t *d)
+{
+    cube_fast_filter_with(f, m, s, t, face, n, d, v4_lerp_fma);
+}
+#endif
+
+static void cube_fast_filter(const fastcube *f, const mip_pick *m, const float *s,
+                             const float *t, const int32_t *face, int n, uint32_t *d)
+{
+#ifdef PGL_TEX_FMA_DISPATCH
+    if (__builtin_cpu_supports("fma")) {
+        cube_fast_filter_fma(f, m, s, t, face, n, d);
+        return;
+    }
+#endif
+    cube_fast_filter_with(f, m, s, t, face, n, d, v4_lerp);
+}
+
+/* The implicit LOD of each quad of lanes 0..n-1: quad_footprint's lambda. */
+static void quad_lambdas(const pgl_texture *t, const uint32_t *regs, const uint32_t *w,
+                         int n, float *lambda)
+{
+    for (int q = 0; q < (n + 3) / 4; q++)
+        lambda[q] = quad_footprint(t, regs, w, 4 * q, n).lambda;
+}
+
+/* tex_lane's UNORM8 cube case for lanes 0..n-1, given their footprints (NULL: an
+ * implicit LOD, computed here per quad by quad_footprint). */
+static void cube_fast_run(const pgl_texture *t, const fastcube *f, uint32_t *regs,
+                          const uint32_t *w, int n, const footprint *fp)
+{
+    float s[PGL_LANES], tt[PGL_LANES];
+    int32_t face[PGL_LANES];
+    mip_pick m[PGL_LANES];
+    int uniform = 1, blend = 0;
+    cube_fast_faces(regs + (size_t)w[4] * PGL_LANES, n, s, tt, face);
+    batch_picks(t, regs, w, n, fp, quad_lambdas, m, &uniform, &blend);
+    /* every lane read above: now the stores */
+    cube_fast_filter(f, m, s, tt, face, n, regs + (size_t)w[1] * PGL_LANES);
+}
+
+int pgl_tex_fast_path(const pgl_texture *t, uint32_t b)
+{
+    fast2d f;
+    fastcube c;
+    return usable(t) && (fast2d_init(t, b, &f) || fastcube_init(t, b, &c));
 }
 
 static void run_tex(const pgl_program *p, uint32_t *regs, const uint32_t *w, int n)
@@ -1250,15 +1692,20 @@ static void run_tex(const pgl_program *p, uint32_t *regs, const uint32_t *w, int
     /* every footprint first: the result rows may be the coordinate rows the quads'
        footprints read (the fast path reads every lane before it stores one) */
     fast2d f;
-    int fast = fast2d_init(t, w[3], &f);
+    fastcube fc;
+    int fast = fast2d_init(t, w[3], &f), cube = !fast && fastcube_init(t, w[3], &fc);
+    int implicit = (w[3] & PGL_TEX_LOD_MASK) == PGL_TEX_LOD_IMPLICIT;
     footprint fp[PGL_LANES];
-    if (!fast || (w[3] & PGL_TEX_LOD_MASK) != PGL_TEX_LOD_IMPLICIT)
+    if (!(fast || cube) || !implicit)
         for (int q0 = 0; q0 < n; q0 += 4)
             quad_footprints(t, regs, w, q0, q0 + 4 < n ? q0 + 4 : n, n, &fp[q0]);
     if (fast) {
         fast_batch b;
-        fast_run(t, &f, regs, w, n,
-                 (w[3] & PGL_TEX_LOD_MASK) == PGL_TEX_LOD_IMPLICIT ? NULL : fp, &b);
+        fast_run(t, &f, regs, w, n, implicit ? NULL : fp, &b);
+        return;
+    }
+    if (cube) {
+        cube_fast_run(t, &fc, regs, w, n, implicit ? NULL : fp);
         return;
     }
     for (int l = 0; l < n; l++)

@@ -26,8 +26,8 @@ int pgl_tex_operands_valid(const pgl_program *p, const uint32_t *w);
  * PGL_LANES words): lanes in 2x2 quads, as the fragment stage lays them out. */
 void pgl_tex_run(const pgl_program *p, uint32_t *regs, const uint32_t *w, int n);
 
-/* 1 when a TEX instruction with flags b on texture t takes the UNORM8 2D fast path
- * (results bit-identical to the general path; tests use this to know which ran). */
+/* 1 when a TEX instruction with flags b on texture t takes a UNORM8 fast path, 2D or
+ * cube (results bit-identical to the general path; tests use this to know which ran). */
 int pgl_tex_fast_path(const pgl_texture *t, uint32_t b);
 
 #endif

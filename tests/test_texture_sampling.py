@@ -118,11 +118,17 @@ def test_nearest_wrap_modes_exact(wrap, s, expect_x):
     assert (out[:, 3] == 1.0).all()
 
 
-def test_nearest_value_is_the_texel_over_255_exactly():
+INV255 = np.float32(1) / np.float32(255)     # the float nearest 1/255
+
+
+def test_nearest_value_is_the_texel_times_the_float_of_one_255th():
+    # llvmpipe converts 8-bit unorm values as v * (1.0f / 255) (not always the
+    # correctly rounded v / 255): texels 1, 17, 33, 49 include a value where they differ
     table, keep = texture(T2D, [grid(4, 4)])
     out = sample(table, T2D, [[0.125, 0.375, 0.625, 0.875], [0.125] * 4], EXPLICIT,
                  [[0] * 4])
-    assert out[:, 0].tolist() == (f(1, 17, 33, 49) / np.float32(255)).tolist()
+    assert out[:, 0].tolist() == (f(1, 17, 33, 49) * INV255).tolist()
+    assert out[:, 0].tolist() != (f(1, 17, 33, 49) / np.float32(255)).tolist()
 
 
 # ------------------------------------------------------------------- linear -------
@@ -229,8 +235,12 @@ def test_per_lane_lod_with_unlike_image_filters_blends_in_float():
     lods = np.float32([1.25, 1.5, 1.999, 2.0])
     out = sample(table, T2D, [[0.3] * 4, [0.3] * 4], EXPLICIT, [lods.tolist()])
     frac = lods - np.floor(lods)                         # levels 1, 2 hold 20, 30
-    expect = np.where(lods < 2, np.float32(20) + frac * np.float32(10), np.float32(30))
-    assert out[:, 0].tolist() == (expect.astype(np.float32) / np.float32(255)).tolist()
+    a, b = np.float32(20) * INV255, np.float32(30) * INV255
+    # llvmpipe's float lerp is one fused multiply-add, a + frac (b - a) rounded once
+    # (exact in float64 here, then rounded to float32)
+    fused = (frac.astype(np.float64) * np.float64(b - a) + np.float64(a)).astype(np.float32)
+    expect = np.where(lods < 2, fused, b)
+    assert out[:, 0].tolist() == expect.tolist()
 
 
 def test_bias_and_min_max_lod():
@@ -507,6 +517,58 @@ def test_anisotropic_footprint_samples_along_the_major_axis():
     table, keep = texture(T2D, levels, min_filter=GL.NEAREST_MIPMAP_NEAREST,
                           max_anisotropy=2.0)
     out = sample(table, T2D, q)                 # N = 2, lambda 1 -> level 1
+    assert (np.round(out[:, 0] * 255) == 201).all()
+
+
+def aniso_average(values):
+    """What four NEAREST samples of these 8-bit values average to: each converted as
+    llvmpipe converts (v * (1/255)), then v += s / 4 in float32, in order."""
+    v = np.float32(0)
+    for x in values:
+        v = np.float32(v + np.float32(x) * INV255 / np.float32(4))
+    return v
+
+
+def test_anisotropic_footprint_of_a_3d_texture_spans_r():
+    # 4 texels/pixel along r in x, 1 along t in y (exact binary fractions): N = 4 at
+    # lambda 0, samples at r * 16 = 5 + 4 * (-0.375 .. 0.375): slices 3, 4, 5, 6
+    levels = [grid(16, 16, 16)] + [solid(16 >> i, 16 >> i, 200 + i, depth=16 >> i)
+                                   for i in range(1, 5)]
+    coords = [[0.5] * 4, [0.3125, 0.3125, 0.375, 0.375], [0.3125, 0.5625, 0.3125, 0.5625]]
+    table, keep = texture(T3D, levels, min_filter=GL.NEAREST_MIPMAP_NEAREST)
+    assert (np.round(sample(table, T3D, coords)[:, 2] * 255) == 202).all()   # lambda 2
+    table, keep = texture(T3D, levels, min_filter=GL.NEAREST_MIPMAP_NEAREST,
+                          max_anisotropy=16.0)
+    out = sample(table, T3D, coords)
+    assert out[0, 2] == aniso_average([z * 16 + 3 for z in (3, 4, 5, 6)])
+    assert out[0, 0] == np.float32(8 * 16 + 1) * INV255        # s, t not moved
+
+
+def cube_mips():
+    return [grid(16, 16, 6)] + [solid(16 >> i, 16 >> i, 200 + i, depth=6)
+                                for i in range(1, 5)]
+
+
+def test_anisotropic_footprint_of_a_cube_map_spans_its_face():
+    # face +Z: s = (x + 1) / 2, t = (1 - y) / 2; 4 texels/pixel along s in x, 1 along t
+    # in y: N = 4 at lambda 0, samples at u = 5 + 4 * (-0.375 .. 0.375): texels 3 .. 6
+    dirs = [[-0.375, 0.125, -0.375, 0.125], [0.375, 0.375, 0.25, 0.25], [1.0] * 4]
+    table, keep = texture(CUBE, cube_mips(), min_filter=GL.NEAREST_MIPMAP_NEAREST)
+    assert (np.round(sample(table, CUBE, dirs)[:, 0] * 255) == 202).all()   # lambda 2
+    table, keep = texture(CUBE, cube_mips(), min_filter=GL.NEAREST_MIPMAP_NEAREST,
+                          max_anisotropy=16.0)
+    out = sample(table, CUBE, dirs)
+    expect = aniso_average([x * 16 + 1 for x in (3, 4, 5, 6)])
+    assert out[0, 0] == expect
+    assert out[0, 2] == np.float32(4 * 16 + 3) * INV255        # still face +Z
+    # textureGrad with the same footprint as direction gradients: dP/dx = 2 ds/dx,
+    # dP/dy = -2 dt/dy (the major axis taken onto the face)
+    grads = [[0.5], [0.0], [0.0], [0.0], [-0.125], [0.0]]
+    out = sample(table, CUBE, [[-0.375], [0.375], [1.0]], GRAD, grads)
+    assert out[0, 0] == expect
+    table, keep = texture(CUBE, cube_mips(), min_filter=GL.NEAREST_MIPMAP_NEAREST,
+                          max_anisotropy=2.0)
+    out = sample(table, CUBE, dirs)                    # N = 2, lambda 1 -> level 1
     assert (np.round(out[:, 0] * 255) == 201).all()
 
 

@@ -4,10 +4,14 @@ texelFetch / textureSize / textureOffset / Grad / Proj / Lod, sampler objects, G
 1.00 lookups, several texture units, incomplete textures.
 
 Exact wherever a pixel is one texel (NEAREST at texel interiors, texelFetch, compare
-results).  LINEAR filtering and mipmap blending: tolerance 1/255, because llvmpipe
-filters 8-bit unorm textures with 8-bit sub-texel weights and an 8-bit LOD fraction
-(pygl reproduces that path, csrc/pgl_texture.c) and cube maps / MIRRORED_REPEAT with
-float weights, whose last bits may round the other way.
+results).  LINEAR filtering and mipmap blending: tolerance 1/255 where the result
+depends on the last bits of an interpolated coordinate: llvmpipe filters 8-bit unorm
+textures with 8-bit sub-texel weights and an 8-bit LOD fraction, cube maps and
+MIRRORED_REPEAT with float weights (pygl reproduces both, csrc/pgl_texture.c), so a
+coordinate one ulp apart can round a weight the other way.  Fed llvmpipe's own
+interpolated coordinates (each pixel's v_uv read back from Mesa and fetched from a
+float texture), pygl's sampler gives Mesa's image on every case below; what is left is
+the varying interpolation (_INTERP) and one cube corner rule (_CUBE_SIMD).
 """
 import numpy as np
 
@@ -16,6 +20,16 @@ from .util import (program, register, texture, tex_params, draw_uv, uniforms, at
 
 _LINEAR = ("LINEAR filtering / mip blending: llvmpipe's 8-bit weights and float "
            "weights rounding in the last bits, within 1/255 (module doc)")
+_INTERP = ("the sampler equals llvmpipe's given llvmpipe's coordinates (module doc); the "
+           "interpolated v_uv differ from Mesa's in the last bits (varying "
+           "interpolation, not the sampler), which moves an 8-bit weight or LOD fraction "
+           "by one step at a few pixels, within 1/255")
+_CUBE_SIMD = ("llvmpipe filters a whole 8-lane vector with its corner formula (weights, "
+              "separate multiply-adds) as soon as one lane's footprint has a cube corner "
+              "(lp_build_sample_image_linear: `if (have_corners ...)` over the vector); "
+              "pygl decides per lane (it cannot know llvmpipe's lane groups), so a pixel "
+              "next to a corner footprint may round the other way, within 1/255 (1 pixel "
+              "at 3 of 5 seeds)")
 _GEN_MIP = ("generateMipmap's filter is implementation-defined (ES 3.0 3.8.11, a box "
             "filter recommended): a 2x2 average rounded either way, within 1/255")
 
@@ -152,11 +166,11 @@ for _f in ("NEAREST_MIPMAP_NEAREST", "LINEAR_MIPMAP_NEAREST", "NEAREST_MIPMAP_LI
            "LINEAR_MIPMAP_LINEAR"):
     _t = 0 if _f == "NEAREST_MIPMAP_NEAREST" else 1
     register(f"texture_mip_{_f.lower()}_scales", _mip_filter_case(_f), size=(64, 16),
-             tol=_t, why=_LINEAR if _t else "")
+             tol=_t, why=_INTERP if _t else "")
     register(f"texture_mip_{_f.lower()}_perspective_plane", _plane_case(_f),
-             size=(64, 64), tol=1, why=_LINEAR)
+             size=(64, 64), tol=1, why=_INTERP)
 register("texture_mip_linear_mipmap_linear_plane_mirrored", _plane_case(
-    "LINEAR_MIPMAP_LINEAR", "MIRRORED_REPEAT"), size=(64, 64), tol=1, why=_LINEAR)
+    "LINEAR_MIPMAP_LINEAR", "MIRRORED_REPEAT"), size=(64, 64), tol=1, why=_INTERP)
 register("texture_mip_min_linear_ignores_levels", _mip_filter_case("LINEAR", "LINEAR"),
          size=(64, 16), tol=1, why=_LINEAR)
 
@@ -177,8 +191,10 @@ for _s in _WRAPS:
     for _t in _WRAPS:
         register(f"texture_wrap_s_{_s.lower()}_t_{_t.lower()}", _wrap_case(_s, _t, "NEAREST"),
                  seeded=True)
+    # MIRRORED_REPEAT: llvmpipe's mirror math and fused lerps, exact (csrc/pgl_texture.c)
+    _exact = _s == "MIRRORED_REPEAT"
     register(f"texture_wrap_{_s.lower()}_linear", _wrap_case(_s, _s, "LINEAR"),
-             seeded=True, tol=1, why=_LINEAR)
+             seeded=True, tol=0 if _exact else 1, why="" if _exact else _LINEAR)
 
 _FS_3D_SLICES = _fs("o = texture(u_tex, vec3(v_uv, u_r));", "sampler3D", "uniform float u_r;")
 
@@ -318,9 +334,9 @@ register("texture_cube_each_face_nearest", _cube_case("NEAREST", 1.0), size=(48,
 register("texture_cube_each_face_nearest_past_edges", _cube_case("NEAREST", 1.37),
          size=(48, 32), seeded=True)
 register("texture_cube_seamless_linear_edges", _cube_case("LINEAR", 1.0), size=(48, 32),
-         seeded=True, tol=1, why=_LINEAR)
+         seeded=True, tol=1, why=_CUBE_SIMD)
 register("texture_cube_seamless_linear_past_edges", _cube_case("LINEAR", 1.5),
-         size=(48, 32), seeded=True, tol=1, why=_LINEAR)
+         size=(48, 32), seeded=True, tol=1, why=_CUBE_SIMD)
 
 
 def _cube_mip_case(gl, canvas):
@@ -779,8 +795,7 @@ def _units_mixed_targets(gl, canvas):
 
 register("texture_units_four", _units, seeded=True)
 register("texture_units_last_unit_31", _unit_31, seeded=True)
-register("texture_units_two_targets", _units_mixed_targets, seeded=True, tol=1,
-         why="0.5 * a + 0.5 * b of two texels: the sum rounded to 8 bits either way")
+register("texture_units_two_targets", _units_mixed_targets, seeded=True)
 
 # -- parameter queries (returned as arrays, compared exactly) ------------------------------
 
