@@ -818,12 +818,14 @@ class WebGL2RenderingContext(FramebufferMixin):
     def getExtension(self, name):
         """Extensions desktop GL provides natively: OES_texture_float_linear (a core
         profile filters float textures), EXT_color_buffer_float and EXT_float_blend
-        (it renders and blends into float formats); enabling EXT_color_buffer_float
-        makes the float formats renderable (reference_framebuffers.py)."""
+        (it renders and blends into float formats); enabling them makes the float
+        formats renderable and 32-bit float blending legal (reference_framebuffers.py)."""
         for ext in _EXTENSIONS:
             if ext.lower() == str(name).lower():
                 if ext == "EXT_color_buffer_float":
                     self._color_buffer_float = True
+                if ext == "EXT_float_blend":
+                    self._float_blend = True
                 return _EXTENSIONS[ext]
         return None
 

@@ -72,8 +72,9 @@ Mesa, whose own statuses and errors come back unchanged:
   Shader Output Types"; ES 3.0 leaves the values undefined).  A GLSL ES 1.00
   program's gl_FragColor is a float output at location 0.
 
-Not implemented (pygl's business, not the reference's): EXT_float_blend's ban on
-blending into 32-bit float targets; no case relies on that error.
+* A draw with BLEND enabled into a 32-bit float draw buffer (R32F, RG32F, RGBA32F)
+  before getExtension("EXT_float_blend") -> INVALID_OPERATION, nothing drawn (the
+  EXT_float_blend specification; GL blends float32 natively).
 """
 from __future__ import annotations
 
@@ -102,6 +103,7 @@ _SIGNED_INT = _set("R8I R16I R32I RG8I RG16I RG32I RGB8I RGB16I RGB32I RGBA8I RG
                    "RGBA32I")
 _UNSIGNED_INT = _set("R8UI R16UI R32UI RG8UI RG16UI RG32UI RGB8UI RGB16UI RGB32UI "
                      "RGBA8UI RGBA16UI RGBA32UI RGB10_A2UI")
+_FLOAT32 = _set("R32F RG32F RGBA32F")
 _FLOAT = _set("R16F RG16F RGB16F RGBA16F R32F RG32F RGB32F RGBA32F R11F_G11F_B10F "
               "RGB9_E5")
 _DEPTH_RENDERABLE = _set("DEPTH_COMPONENT16 DEPTH_COMPONENT24 DEPTH_COMPONENT32F "
@@ -175,6 +177,7 @@ class FramebufferMixin:
     _store, _webgl_error and _failed."""
 
     _color_buffer_float = False
+    _float_blend = False
 
     # -- what is attached ----------------------------------------------------------
 
@@ -389,8 +392,9 @@ class FramebufferMixin:
         return program.output_kinds
 
     def _outputs_match(self):
-        """Whether each draw buffer's type matches the output written to it (else
-        INVALID_OPERATION is recorded)."""
+        """Whether each draw buffer's type matches the output written to it, and no
+        32-bit float buffer is blended without EXT_float_blend (else INVALID_OPERATION
+        is recorded)."""
         if self._is_default(E["DRAW_FRAMEBUFFER"]):
             return True
         program = self._objects.get(("program", self._store("CURRENT_PROGRAM")))
@@ -398,9 +402,13 @@ class FramebufferMixin:
             return True
         kinds = self._output_kinds(program)
         images = self._images(E["DRAW_FRAMEBUFFER"])
+        blend = not self._float_blend and self._f.glIsEnabled(E["BLEND"])
         for i in range(8):
             img = images.get(self._store(f"DRAW_BUFFER{i}"))
-            if img is not None and i in kinds and self._color_class(img.format) != kinds[i]:
+            if img is None:
+                continue
+            if (i in kinds and self._color_class(img.format) != kinds[i]) or \
+                    (blend and img.format in _FLOAT32):
                 self._webgl_error(E["INVALID_OPERATION"])
                 return False
         return True

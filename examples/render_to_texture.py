@@ -108,9 +108,9 @@ def drawCube(gl, program, vao, aspect, rotation):
 
     projectionMatrix = mat4.create()
     mat4.perspective(projectionMatrix, 60 * math.pi / 180, aspect, 1, 2000)
-    # the camera 2 units back looking at the origin
+    # the camera 4 units back looking at the origin (MDN's cube is 2 units wide)
     viewMatrix = mat4.create()
-    mat4.lookAt(viewMatrix, [0, 0, 5], [0, 0, 0], [0, 1, 0])
+    mat4.lookAt(viewMatrix, [0, 0, 4], [0, 0, 0], [0, 1, 0])
     matrix = mat4.create()
     mat4.multiply(matrix, projectionMatrix, viewMatrix)
     mat4.rotate(matrix, matrix, rotation[0], [1, 0, 0])

@@ -106,7 +106,7 @@ register("blit_from_canvas", _from_canvas, attrs=_CANVAS)
 
 def _mrt_destination(gl, canvas):
     # one read buffer into every draw buffer (ES 3.0 4.3.3)
-    src = _source(gl)
+    _source(gl)
     dst = framebuffer(gl, gl.DRAW_FRAMEBUFFER)
     for i in range(3):
         gl.framebufferTexture2D(gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i,
@@ -281,3 +281,55 @@ register("blit_resolve_antialiased_canvas", _from_antialiased_canvas,
          attrs={"antialias": True}, tol=64, tol_pixels=40,
          why="MSAA edge pixels within one sample of four (a 1/4 step per channel); "
              "interiors exact")
+
+
+def _depth_only_blit(depth_format, mask_name):
+    def fn(gl, canvas):
+        # depth (or stencil) alone between two framebuffer objects of the same format,
+        # flipped; then made visible through the depth / stencil test on the target
+        src = framebuffer(gl)
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D,
+                                texture_2d(gl, gl.RGBA8, 16, 16), 0)
+        point = gl.DEPTH_STENCIL_ATTACHMENT if "STENCIL" in depth_format else \
+            gl.DEPTH_ATTACHMENT
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, point, gl.RENDERBUFFER,
+                                   renderbuffer(gl, getattr(gl, depth_format), 16, 16))
+        gl.viewport(0, 0, 16, 16)
+        gl.clearStencil(1)
+        gl.clear(gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT)
+        gl.enable(gl.DEPTH_TEST)
+        gl.enable(gl.STENCIL_TEST)
+        gl.stencilOp(gl.KEEP, gl.KEEP, gl.REPLACE)
+        gl.stencilFunc(gl.ALWAYS, 0x42, 0xFF)
+        draw_solid(gl, gl.TRIANGLES, [(-1, -1, -0.5), (1, -1, -0.5), (-1, 1, -0.5)],
+                   [1, 1, 1, 1])
+        gl.disable(gl.STENCIL_TEST)
+        dst, tex = color_target(gl, gl.RGBA8, 16, 16)
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, point, gl.RENDERBUFFER,
+                                   renderbuffer(gl, getattr(gl, depth_format), 16, 16))
+        gl.clearColor(0, 0, 0, 1)
+        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT)
+        gl.bindFramebuffer(gl.READ_FRAMEBUFFER, src)
+        gl.blitFramebuffer(0, 0, 16, 16, 16, 0, 0, 16, getattr(gl, mask_name), gl.NEAREST)
+        err = gl.getError()
+        gl.bindFramebuffer(gl.FRAMEBUFFER, dst)
+        if mask_name == "DEPTH_BUFFER_BIT":       # passes where the copy is farther
+            draw_solid(gl, gl.TRIANGLE_STRIP, quad(-1, -1, 1, 1, 0.0), [0, 1, 0, 1])
+        else:
+            gl.enable(gl.STENCIL_TEST)
+            gl.stencilFunc(gl.EQUAL, 0x42, 0xFF)
+            gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP)
+            gl.disable(gl.DEPTH_TEST)
+            draw_solid(gl, gl.TRIANGLE_STRIP, quad(-1, -1, 1, 1), [1, 0, 1, 1])
+        gl.disable(gl.DEPTH_TEST)
+        gl.disable(gl.STENCIL_TEST)
+        return [np.array([err], np.int64), read(gl, 16, 16)]
+    return fn
+
+
+register("blit_depth32f_only_flipped", _depth_only_blit("DEPTH_COMPONENT32F",
+                                                        "DEPTH_BUFFER_BIT"))
+register("blit_depth16_only_flipped", _depth_only_blit("DEPTH_COMPONENT16",
+                                                       "DEPTH_BUFFER_BIT"))
+register("blit_stencil_only_flipped", _depth_only_blit("DEPTH24_STENCIL8",
+                                                       "STENCIL_BUFFER_BIT"))

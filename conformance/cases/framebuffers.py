@@ -48,7 +48,7 @@ register("fbo_render_to_texture_pattern_read_and_sampled", _render_to_texture_pa
 
 def _rtt_webgl1(gl, canvas):
     # WebGL 1: unsized RGBA / UNSIGNED_BYTE texture and a DEPTH_COMPONENT16 renderbuffer
-    fb = framebuffer(gl)
+    framebuffer(gl)
     tex = gl.createTexture()
     gl.bindTexture(gl.TEXTURE_2D, tex)
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA, S, S, 0, gl.RGBA, gl.UNSIGNED_BYTE, None)
@@ -102,7 +102,7 @@ void main() {{
 
 def _mrt(n, buffers=None):
     def fn(gl, canvas):
-        fb = framebuffer(gl)
+        framebuffer(gl)
         texs = []
         for i in range(n):
             tex = texture_2d(gl, gl.RGBA8, S, S)
@@ -272,11 +272,34 @@ def _float_unclamped_add(gl, canvas):
 register("fbo_blend_float_unclamped", _float_unclamped_add)
 
 
+def _float32_blend_needs_extension(gl, canvas):
+    # blending into a 32-bit float buffer needs EXT_float_blend: INVALID_OPERATION and
+    # nothing drawn before it is enabled; 16-bit floats blend without it
+    gl.getExtension("EXT_color_buffer_float")
+    color_target(gl, gl.RGBA32F, S, S)
+    gl.clearColor(0.5, 0.25, 2.0, 1.0)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.enable(gl.BLEND)
+    gl.blendFunc(gl.ONE, gl.ONE)
+
+    def draw():
+        draw_solid(gl, gl.TRIANGLE_STRIP, quad(-1, -1, 0.5, 0.5), [1.5, -0.5, 0.25, 1])
+    steps = [draw, lambda: gl.disable(gl.BLEND), draw, lambda: gl.enable(gl.BLEND),
+             lambda: color_target(gl, gl.RGBA16F, S, S), draw,
+             lambda: color_target(gl, gl.RGBA32F, S, S),
+             lambda: gl.getExtension("EXT_float_blend"), draw]
+    errs = errors(gl, steps)
+    return [errs, read(gl, S, S, gl.RGBA, gl.FLOAT)]
+
+
+register("fbo_blend_float32_needs_ext_float_blend", _float32_blend_needs_extension)
+
+
 # -- clearBuffer* per type -------------------------------------------------------------
 
 def _clear_buffers(gl, canvas):
     gl.getExtension("EXT_color_buffer_float")
-    fb = framebuffer(gl)
+    framebuffer(gl)
     fmts = [gl.RGBA8, gl.RGBA32F, gl.RGBA16I, gl.RGBA32UI]
     for i, fmt in enumerate(fmts):
         tex = texture_2d(gl, fmt, S, S)
@@ -411,7 +434,7 @@ register("fbo_stencil_index8_renderbuffer", _stencil_index8)
 def _depth_texture_sampled(gl, canvas):
     # a DEPTH_COMPONENT24 texture written by a sloped triangle, then sampled as a
     # color (the red channel is the stored depth, ES 3.0 3.8.14)
-    fb = framebuffer(gl)
+    framebuffer(gl)
     dtex = texture_2d(gl, gl.DEPTH_COMPONENT24, S, S)
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.TEXTURE_2D, dtex, 0)
     gl.drawBuffers([gl.NONE])
@@ -433,7 +456,7 @@ register("fbo_depth_texture_sampled", _depth_texture_sampled)
 def _shadow_lookup(gl, canvas):
     # depth rendered from a "light", then compared with sampler2DShadow (NEAREST: one
     # texel compared, no PCF): lit where the reference is <= the stored depth
-    fb = framebuffer(gl)
+    framebuffer(gl)
     dtex = texture_2d(gl, gl.DEPTH_COMPONENT32F, S, S)
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_MODE, gl.COMPARE_REF_TO_TEXTURE)
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_COMPARE_FUNC, gl.LEQUAL)
@@ -456,7 +479,7 @@ register("fbo_shadow_sampler_lookup", _shadow_lookup)
 # -- faces, layers and levels ----------------------------------------------------------
 
 def _attach_layers(gl, canvas):
-    fb = framebuffer(gl)
+    framebuffer(gl)
     arr = gl.createTexture()
     gl.bindTexture(gl.TEXTURE_2D_ARRAY, arr)
     gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA8, S, S, 3)
@@ -503,7 +526,7 @@ register("fbo_attach_array_layer_cube_face_3d_slice", _attach_layers)
 
 
 def _render_to_level(gl, canvas):
-    fb = framebuffer(gl)
+    framebuffer(gl)
     tex = texture_2d(gl, gl.RGBA8, S, S, levels=3)
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST_MIPMAP_NEAREST)
     out = []
@@ -711,7 +734,7 @@ def _incomplete_operations(gl, canvas):
     # every drawing and reading call on an incomplete framebuffer:
     # INVALID_FRAMEBUFFER_OPERATION, nothing done (ES 3.0 4.4.4.4)
     draw_solid(gl, gl.TRIANGLES, [(-1, -1), (1, -1), (0, 1)], [0, 1, 0, 1])   # canvas
-    fb = framebuffer(gl)
+    framebuffer(gl)
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D,
                             texture_2d(gl, gl.RGBA8, S, S), 0)
     gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT1, gl.TEXTURE_2D,
@@ -788,7 +811,7 @@ _PNAMES = ["OBJECT_TYPE", "TEXTURE_LEVEL", "TEXTURE_CUBE_MAP_FACE", "TEXTURE_LAY
 
 def _attachment_queries(gl, canvas):
     gl.getExtension("EXT_color_buffer_float")
-    fb = framebuffer(gl)
+    framebuffer(gl)
     color = [texture_2d(gl, f, S, S, levels=2) for f in
              (gl.RGBA8, gl.SRGB8_ALPHA8, gl.R16F, gl.RGBA32UI, gl.RG8I)]
     for i, t in enumerate(color):
@@ -930,7 +953,7 @@ register("fbo_invalidate_framebuffer", _invalidate)
 def _feedback_loops(gl, canvas):
     # WebGL 2.0 section 5: sampling a texture image that the draw renders into is
     # INVALID_OPERATION, and nothing is drawn; another level of it is fine
-    fb = framebuffer(gl)
+    framebuffer(gl)
     tex = texture_2d(gl, gl.RGBA8, S, S, levels=2)
     prog = program(gl, """#version 300 es
 in vec2 a_pos;
@@ -967,3 +990,169 @@ void main() { o = texture(u_tex, vec2(0.5)) + vec4(0.25, 0.5, 0.0, 1.0); }""",
 
 
 register("fbo_feedback_loop_errors", _feedback_loops)
+
+
+# -- framebuffer state queries and the default framebuffer's attributes ------------------
+
+_BITS = ("RED_BITS", "GREEN_BITS", "BLUE_BITS", "ALPHA_BITS", "DEPTH_BITS", "STENCIL_BITS",
+         "SAMPLES", "SAMPLE_BUFFERS")
+
+
+def _bits(gl, canvas):
+    # getParameter(*_BITS, SAMPLES, SAMPLE_BUFFERS) describe the draw framebuffer
+    # (ES 3.0 6.1.3, table 6.x "implementation dependent pixel depths")
+    out = [gl.getParameter(getattr(gl, p)) for p in _BITS]
+    for color, depth, samples in (("RGB565", "DEPTH_COMPONENT16", 0),
+                                  ("RGBA4", "DEPTH24_STENCIL8", 0),
+                                  ("RGB10_A2", "DEPTH32F_STENCIL8", 0),
+                                  ("RGBA8", "DEPTH24_STENCIL8", 4),
+                                  ("R8", None, 0), ("RG16UI", "DEPTH_COMPONENT32F", 0)):
+        fb = framebuffer(gl)
+        gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER,
+                                   renderbuffer(gl, getattr(gl, color), 8, 8, samples))
+        if depth:
+            point = gl.DEPTH_STENCIL_ATTACHMENT if "STENCIL" in depth else gl.DEPTH_ATTACHMENT
+            gl.framebufferRenderbuffer(gl.FRAMEBUFFER, point, gl.RENDERBUFFER,
+                                       renderbuffer(gl, getattr(gl, depth), 8, 8, samples))
+        out += [gl.getParameter(getattr(gl, p)) for p in _BITS]
+        gl.bindFramebuffer(gl.FRAMEBUFFER, None)
+        gl.deleteFramebuffer(fb)
+    out.append(gl.getError())
+    return np.array(out, np.int64)
+
+
+register("fbo_get_parameter_bits_and_samples", _bits, attrs={"stencil": True})
+
+
+def _alpha_false_dst_alpha(gl, canvas):
+    # alpha: false: the drawing buffer has no alpha, so blending sees DST_ALPHA = 1
+    # (WebGL 1.0 2.2) and alpha reads back as 1 whatever is written
+    gl.clearColor(0.5, 0.25, 0.0, 0.0)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.enable(gl.BLEND)
+    gl.blendFuncSeparate(gl.ONE_MINUS_DST_ALPHA, gl.DST_ALPHA, gl.ONE, gl.ZERO)
+    draw_solid(gl, gl.TRIANGLE_STRIP, quad(-1, -1, 0, 1), [1, 1, 1, 0.25])
+    gl.blendFunc(gl.DST_ALPHA, gl.ZERO)
+    draw_solid(gl, gl.TRIANGLE_STRIP, quad(0, -1, 1, 1), [0.0, 0.75, 1, 0.5])
+    return read(gl, 32, 32)
+
+
+register("default_framebuffer_alpha_false_dst_alpha_is_one", _alpha_false_dst_alpha,
+         attrs={"alpha": False})
+
+
+def _no_depth_no_stencil(gl, canvas):
+    # depth: false, stencil: false: the tests pass as if the buffers were absent
+    # (ES 3.0 4.1.5 / 4.1.6: no depth buffer -> the depth test always passes)
+    gl.enable(gl.DEPTH_TEST)
+    gl.depthFunc(gl.NEVER)
+    gl.enable(gl.STENCIL_TEST)
+    gl.stencilFunc(gl.NEVER, 0, 0xFF)
+    draw_solid(gl, gl.TRIANGLES, [(-1, -1), (1, -1), (0, 1)], [0.2, 0.8, 0.4, 1])
+    return np.array([gl.getParameter(gl.DEPTH_BITS), gl.getParameter(gl.STENCIL_BITS)],
+                    np.int64)
+
+
+register("default_framebuffer_without_depth_and_stencil", _no_depth_no_stencil,
+         attrs={"depth": False, "stencil": False})
+
+
+# -- mixed-format MRT, every cube face, copies into layers --------------------------------
+
+def _mrt_mixed_formats(gl, canvas):
+    # one draw into RGBA8 + RGBA16F + RGBA32UI + R8 at once, blending on: the fixed-
+    # point buffers clamp and blend, the float one blends unclamped, the integer one is
+    # written as is (ES 3.0 4.1.7: blending does not apply to integer buffers)
+    gl.getExtension("EXT_color_buffer_float")
+    framebuffer(gl)
+    texs = []
+    for i, fmt in enumerate((gl.RGBA8, gl.RGBA16F, gl.RGBA32UI, gl.R8)):
+        texs.append(texture_2d(gl, fmt, S, S))
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0 + i, gl.TEXTURE_2D,
+                                texs[-1], 0)
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0 + i for i in range(4)])
+    gl.viewport(0, 0, S, S)
+    gl.clearBufferfv(gl.COLOR, 0, f32([0.25, 0.5, 0.75, 1.0]))
+    gl.clearBufferfv(gl.COLOR, 1, f32([2.0, -1.0, 0.5, 1.0]))
+    gl.clearBufferuiv(gl.COLOR, 2, np.array([7, 8, 9, 10], np.uint32))
+    gl.clearBufferfv(gl.COLOR, 3, f32([0.5, 0, 0, 0]))
+    gl.enable(gl.BLEND)
+    gl.blendFunc(gl.ONE, gl.ONE)
+    prog = quad_program(gl, """#version 300 es
+precision highp float;
+layout(location = 0) out vec4 o0;
+layout(location = 1) out vec4 o1;
+layout(location = 2) out uvec4 o2;
+layout(location = 3) out vec4 o3;
+void main() {
+    vec2 p = floor(gl_FragCoord.xy);
+    o0 = vec4(p.x / 8.0, p.y / 16.0, 0.5, 0.25);
+    o1 = vec4(p.x * 0.5, -p.y, 0.25, 2.0);
+    o2 = uvec4(p.x, p.y, p.x * p.y, 4000000000u);
+    o3 = vec4(p.y / 32.0, 1.0, 1.0, 1.0);
+}""")
+    full_quad(gl, prog)
+    gl.disable(gl.BLEND)
+    out = []
+    for i, (fmt, type) in enumerate([(gl.RGBA, gl.UNSIGNED_BYTE), (gl.RGBA, gl.FLOAT),
+                                     (gl.RGBA_INTEGER, gl.UNSIGNED_INT),
+                                     (gl.RGBA, gl.UNSIGNED_BYTE)]):
+        gl.readBuffer(gl.COLOR_ATTACHMENT0 + i)
+        out.append(read(gl, S, S, fmt, type))
+    show_texture(gl, canvas, texs[0])
+    return out
+
+
+register("fbo_mrt_mixed_formats_with_blending", _mrt_mixed_formats)
+
+
+def _cube_faces(gl, canvas):
+    # each face of a cube map rendered with its own color, then the cube sampled along
+    # the six axis directions (one band of the canvas each)
+    framebuffer(gl)
+    cube = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_CUBE_MAP, cube)
+    gl.texStorage2D(gl.TEXTURE_CUBE_MAP, 1, gl.RGBA8, S, S)
+    gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+    gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, gl.NEAREST)
+    gl.viewport(0, 0, S, S)
+    statuses = []
+    for face in range(6):
+        gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0,
+                                gl.TEXTURE_CUBE_MAP_POSITIVE_X + face, cube, 0)
+        statuses.append(gl.checkFramebufferStatus(gl.FRAMEBUFFER))
+        gl.clearColor((face & 1) * 0.75, ((face >> 1) & 1) * 0.75, (face >> 2) * 0.75 + 0.2, 1)
+        gl.clear(gl.COLOR_BUFFER_BIT)
+        draw_solid(gl, gl.TRIANGLES, [(-1, -1), (1, -1), (-1, 1)], [1, face / 5.0, 0.5, 1])
+    show_texture(gl, canvas, cube, target=gl.TEXTURE_CUBE_MAP, sampler="samplerCube",
+                 lookup="texture(u_tex, vec3[6](vec3(1, v_uv.y * 2.0 - 1.0, v_uv.x * 2.0 - 1.0),"
+                        " vec3(-1, v_uv.y * 2.0 - 1.0, v_uv.x * 2.0 - 1.0),"
+                        " vec3(v_uv.x * 2.0 - 1.0, 1, v_uv.y * 2.0 - 1.0),"
+                        " vec3(v_uv.x * 2.0 - 1.0, -1, v_uv.y * 2.0 - 1.0),"
+                        " vec3(v_uv.x * 2.0 - 1.0, v_uv.y * 2.0 - 1.0, 1),"
+                        " vec3(v_uv.x * 2.0 - 1.0, v_uv.y * 2.0 - 1.0, -1))"
+                        "[min(int(v_uv.x * 6.0), 5)] * vec3(1.0, 0.999, 0.999))")
+    return np.array(statuses, np.int64)
+
+
+register("fbo_render_every_cube_face", _cube_faces, size=(48, 16))
+
+
+def _copy_into_layer(gl, canvas):
+    # copyTexSubImage3D from a framebuffer object into layer 1 of a 2D array texture,
+    # then the layer sampled
+    fb, src = color_target(gl, gl.RGBA8, S, S)
+    pattern(gl)
+    arr = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D_ARRAY, arr)
+    gl.texStorage3D(gl.TEXTURE_2D_ARRAY, 1, gl.RGBA8, S, S, 3)
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MIN_FILTER, gl.NEAREST)
+    gl.texParameteri(gl.TEXTURE_2D_ARRAY, gl.TEXTURE_MAG_FILTER, gl.NEAREST)
+    gl.copyTexSubImage3D(gl.TEXTURE_2D_ARRAY, 0, 2, 3, 1, 0, 0, 12, 10)
+    err = gl.getError()
+    show_texture(gl, canvas, arr, target=gl.TEXTURE_2D_ARRAY, sampler="sampler2DArray",
+                 lookup="texture(u_tex, vec3(v_uv, 1.0))")
+    return np.array([err], np.int64)
+
+
+register("fbo_copy_tex_sub_image_3d_into_layer", _copy_into_layer)

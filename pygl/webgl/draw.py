@@ -8,6 +8,14 @@ enabled attribute the program consumes (instanced attributes against their divis
 fill one pgl_draw and call pgl_draw_run, which releases the GIL.  Every pointer handed
 to C is a view of a numpy array held alive by this frame or the executable.
 
+Most of that is the same from one draw to the next, so it is done once per DrawSetup
+(see _draw_setup): the checks that depend on the framebuffer, the VAO, the current
+attribute values and the fixed-function state, and a filled pgl_draw (the C side keeps
+nothing between calls and writes only the stats), reused while version counters and
+object identities say none of those changed.  Whatever the key does not cover --
+sampler units, textures, uniform blocks, the element buffer and its contents, the
+index and attribute ranges of this draw's count -- is checked on every draw.
+
 A shader loop that runs past the loop budget ends the draw with PGL_ERR_LOOP_BUDGET;
 the context is then lost (isContextLost() is True, getError() reports
 CONTEXT_LOST_WEBGL once, every other call does nothing), as a browser loses a context
@@ -30,10 +38,16 @@ INDEX_TYPES = {GL.UNSIGNED_BYTE: np.dtype(np.uint8), GL.UNSIGNED_SHORT: np.dtype
                GL.UNSIGNED_INT: np.dtype(np.uint32)}
 # Back edges one shader batch may take before the draw is abandoned and the context lost.
 LOOP_BUDGET = 1 << 22
+# DrawSetups an executable keeps (one per framebuffer it draws into; see _draw_setup)
+MAX_SETUPS = 8
 
 STAT_FIELDS = tuple(name for name, _ in ffi.typeof("pgl_stats").fields if name != "stages")
 STAGES = {value: name[len("PGL_STAGE_"):].lower()
           for name, value in ffi.typeof("pgl_stage").relements.items()}
+
+
+# the pgl_draw whose statistics a draw that draws nothing reports: never run, all 0
+_NOTHING_DRAWN = ffi.new("pgl_draw *")
 
 
 def _stats_dict(stats):
@@ -95,6 +109,55 @@ def _draw_cache(ex):
     return c
 
 
+def _plain(*values):
+    """Every value is an int in [0, 2^31): what args.uint32, int32 and int64 return
+    unchanged, so the common call needs no conversion."""
+    for v in values:
+        if type(v) is not int or not 0 <= v <= 0x7FFFFFFF:
+            return False
+    return True
+
+
+class DrawSetup:
+    """What a draw needs that its key (DrawMixin._draw_setup) decides: the outcome of
+    the checks that depend on it, the attribute ranges, and -- filled by the first
+    draw that runs with it -- a pgl_draw holding the program, attribute, surface and
+    fixed-function fields, which later draws reuse (the C side writes only its stats:
+    pgl_api.h) with the per-draw fields set."""
+    __slots__ = ("key", "ex", "fb", "cache", "formats", "has_depth", "has_stencil",
+                 "state_version", "fixed_error", "error", "late_error", "zero_divisor",
+                 "buffers", "ranges", "d", "keep", "depth_written", "stencil_written")
+
+    def __init__(self, key, ex, fb, cache):
+        self.key, self.ex, self.fb, self.cache = key, ex, fb, cache
+        # the framebuffer's: each draw buffer's Format (or None), depth, stencil
+        self.formats = [None] * lib.PGL_MAX_DRAW_BUFFERS
+        self.has_depth = self.has_stencil = False
+        self.state_version = None    # GLState.version the checks and d's state are of
+        self.fixed_error = self.error = self.late_error = 0
+        self.zero_divisor = False
+        self.buffers = []        # (buffer, its data array) the enabled arrays read
+        self.ranges = []         # (offset, stride, element bytes, divisor, data bytes)
+        self.d = None
+        self.keep = []           # the cffi views d's attribute pointers are
+        self.depth_written = self.stencil_written = False
+
+    def buffers_current(self):
+        for buffer, data in self.buffers:
+            if buffer._data is not data:
+                return False
+        return True
+
+    def ranges_ok(self, max_vertex, instances):
+        """Every enabled, consumed array can supply vertex max_vertex (divisor 0) and
+        instance instances-1 (divisor d): WebGL 1.0 §6.6 range checking."""
+        for offset, stride, nbytes, divisor, size in self.ranges:
+            n = max_vertex + 1 if divisor == 0 else (instances - 1) // divisor + 1
+            if n > 0 and offset + (n - 1) * stride + nbytes > size:
+                return False
+        return True
+
+
 class DrawMixin:
     """drawArrays, drawElements and the statistics of the last draw."""
 
@@ -123,54 +186,120 @@ class DrawMixin:
         off: 'blend' in 'skipped' and fragments_blended == 0).  A valid draw that
         draws nothing (count or instanceCount 0) reports all zeros; a draw that
         failed validation leaves the previous statistics in place."""
-        return None if self._last_stats is None else _stats_dict(self._last_stats)
+        return None if self._last_stats is None else _stats_dict(self._last_stats.stats)
 
     # ------------------------------------------------------------- validation --
     def _draw_program(self):
-        """The executable to draw with after the checks every draw makes, or None
+        """The DrawSetup to draw with after the checks every draw makes, or None
         after recording the error."""
         ex = self._current_exec
         if ex is None:
             return self._error(GL.INVALID_OPERATION)
         fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
-        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
-            return self._error(GL.INVALID_FRAMEBUFFER_OPERATION)
-        if not self._stencil_faces_consistent():
-            return self._error(GL.INVALID_OPERATION)
-        # WebGL 1.0 §6.5: an enabled array without a buffer cannot be drawn from, even
-        # when the program does not read it.
-        if any(a.enabled and a.buffer is None for a in self._vao.attribs):
-            return self._error(GL.INVALID_OPERATION)
-        cache = _draw_cache(ex)
-        if self._webgl2 and not self._attrib_types_match(cache):
-            return self._error(GL.INVALID_OPERATION)
-        if self._sampler_bindings(ex) is None:
-            # ES 3.0 §2.11.7: two sampler types on one texture unit
+        setup = self._draw_setup(ex, fb)
+        if setup.error:
+            return self._error(setup.error)
+        if ex.sampler_slots != [] and self._sampler_bindings(ex) is None:
+            # ES 3.0 §2.11.7: two sampler types on one texture unit (a program known
+            # to have no samplers has nothing to check)
             return self._error(GL.INVALID_OPERATION)
         if not self._fill_uniform_blocks(ex):
             # WebGL 2.0 §5 "Active Uniform Block Backing": an active block needs a
             # buffer at its binding whose range holds UNIFORM_BLOCK_DATA_SIZE bytes
             return self._error(GL.INVALID_OPERATION)
-        if not self._outputs_match(cache, fb) or not self._float_blend_ok(fb):
+        if setup.late_error:
+            return self._error(setup.late_error)
+        if not fb.is_default and self._feedback_loop(ex, fb):
             return self._error(GL.INVALID_OPERATION)
-        if self._feedback_loop(ex, fb):
-            return self._error(GL.INVALID_OPERATION)
-        return ex
+        return setup
 
-    def _outputs_match(self, cache, fb):
-        """WebGL 2.0 §5.4 (Draw Buffers): each draw buffer that has an image takes a
-        fragment output of its component type (float for normalized and float
-        formats, int, uint); a draw buffer of a framebuffer object with an image but
-        no output is an error too, unless the color mask is all false (and, as the
-        conformance suite's draw-buffers.html has it, unless RASTERIZER_DISCARD is
-        on: nothing reaches the buffers).  WebGL 1 (WEBGL_draw_buffers) has that rule
-        for a shader whose gl_FragColor does not broadcast; a WebGL 1 shader that
-        writes no color leaves the buffers untouched."""
+    def _draw_setup(self, ex, fb):
+        """The DrawSetup of (ex, fb) and the current state.  The executable keeps the
+        last one it made per framebuffer (ex.setups), reused while its key holds: the
+        framebuffer's layout_key (None when it cannot be cached: then a new setup is
+        made for the draw), the VAO's and the current attribute values' version
+        counters, the enabled extensions, and the data array of each buffer the
+        consumed arrays read (bufferData replaces it).  When only the fixed-function
+        state changed (GLState.version), the setup's checks and state fields are
+        redone (_restate).  Textures, samplers, uniform blocks and the element buffer
+        are what every draw reads afresh."""
+        layout = fb.layout_key()
+        if layout is None:
+            return self._new_setup(ex, fb, None)
+        key = (layout, self._vao, self._vao.version, self._current_attribs_version,
+               self._extensions_on)
+        s = ex.setups.get(fb)
+        if s is not None and s.key == key and s.buffers_current():
+            if s.state_version != self._state.version:
+                self._restate(s)
+            return s
+        s = self._new_setup(ex, fb, key)
+        if len(ex.setups) >= MAX_SETUPS:
+            ex.setups.clear()
+        ex.setups[fb] = s
+        return s
+
+    def _new_setup(self, ex, fb, key):
+        s = DrawSetup(key, ex, fb, _draw_cache(ex))
+        s.fixed_error = self._fixed_error(s.cache, fb)
+        if s.fixed_error != GL.INVALID_FRAMEBUFFER_OPERATION:
+            s.formats = [fb.draw_format(i) for i in range(lib.PGL_MAX_DRAW_BUFFERS)]
+            s.has_depth, s.has_stencil = fb.depth_bits() > 0, fb.stencil_bits() > 0
+        self._check_setup(s)
+        attribs = self._vao.attribs
+        s.zero_divisor = any(attribs[loc].divisor == 0 for loc in s.cache.attrib_regs)
+        for loc in s.cache.attrib_regs:
+            a = attribs[loc]
+            if a.enabled and a.buffer is not None:   # without one: an error, for good
+                s.buffers.append((a.buffer, a.buffer._data))
+                s.ranges.append((a.offset, a.effective_stride(), a.element_bytes(),
+                                 a.divisor, a.buffer._data.size))
+        return s
+
+    def _fixed_error(self, cache, fb):
+        """The error of the checks that depend only on a DrawSetup's key, or 0."""
+        if fb.status() != GL.FRAMEBUFFER_COMPLETE:
+            return GL.INVALID_FRAMEBUFFER_OPERATION
+        # WebGL 1.0 §6.5: an enabled array without a buffer cannot be drawn from, even
+        # when the program does not read it.
+        if any(a.enabled and a.buffer is None for a in self._vao.attribs):
+            return GL.INVALID_OPERATION
+        if self._webgl2 and not self._attrib_types_match(cache):
+            return GL.INVALID_OPERATION
+        return 0
+
+    def _check_setup(self, s):
+        """Sets s.error (the checks before the texture and uniform-block ones: the
+        framebuffer's completeness first, then the INVALID_OPERATION ones) and
+        s.late_error (those after them) for the current state."""
+        s.state_version = self._state.version
+        s.error = s.fixed_error or \
+            (0 if self._stencil_faces_consistent() else GL.INVALID_OPERATION)
+        s.late_error = 0 if s.error or (self._outputs_match(s.cache, s.formats, s.fb) and
+                                        self._float_blend_ok(s.formats)) \
+            else GL.INVALID_OPERATION
+
+    def _restate(self, s):
+        """Brings DrawSetup s, whose key holds, up to a changed fixed-function state:
+        its checks again, and the state fields of its pgl_draw."""
+        self._check_setup(s)
+        if s.d is not None and not s.error and not s.late_error:
+            self._fill_state(s.d, s)
+
+    def _outputs_match(self, cache, formats, fb):
+        """WebGL 2.0 §5.4 (Draw Buffers): each draw buffer that has an image (of a
+        format in `formats`, else None) takes a fragment output of its component type
+        (float for normalized and float formats, int, uint); a draw buffer of a
+        framebuffer object with an image but no output is an error too, unless the
+        color mask is all false (and, as the conformance suite's draw-buffers.html
+        has it, unless RASTERIZER_DISCARD is on: nothing reaches the buffers).
+        WebGL 1 (WEBGL_draw_buffers) has that rule for a shader whose gl_FragColor
+        does not broadcast; a WebGL 1 shader that writes no color leaves the buffers
+        untouched."""
         masked = not any(self._state.color_mask) or \
             self._state.caps.get(GL.RASTERIZER_DISCARD, False)
         strict = self._webgl2 or cache.output0 is not None
-        for i, o in enumerate(cache.outputs):
-            fmt = fb.draw_format(i)
+        for o, fmt in zip(cache.outputs, formats):
             if fmt is None:
                 continue
             if o is None:
@@ -180,14 +309,15 @@ class DrawMixin:
                 return False
         return True
 
-    def _float_blend_ok(self, fb):
-        """EXT_float_blend (WebGL 1 and 2 alike): with blending on, a
-        draw buffer of a 32-bit float format makes a draw INVALID_OPERATION unless the
-        extension is enabled (16-bit float buffers blend without it)."""
+    def _float_blend_ok(self, formats):
+        """EXT_float_blend (WebGL 1 and 2 alike): with blending on, a draw buffer of a
+        32-bit float format (formats: each draw buffer's, or None) makes a draw
+        INVALID_OPERATION unless the extension is enabled (16-bit float buffers blend
+        without it)."""
         if not self._state.caps[GL.BLEND] or self._extension_enabled("EXT_float_blend"):
             return True
         return not any(f is not None and f.kind == "float" and f.bits == "32"
-                       for f in map(fb.draw_format, range(lib.PGL_MAX_DRAW_BUFFERS)))
+                       for f in formats)
 
     def _feedback_loop(self, ex, fb):
         """Feedback loops (WebGL 1.0 §6.26, ES 3.0 §4.4.3): a texture image attached
@@ -228,6 +358,8 @@ class DrawMixin:
         change), and no pointer into a Python buffer reaches C beyond the draw, so
         bufferData / deleteBuffer between draws need no care."""
         L = ex.linked
+        if L.depth_range_offset < 0 and not L.uniform_blocks:
+            return True
         if L.depth_range_offset >= 0:
             near, far = (np.float32(v) for v in self._state.depth_range)
             o = L.depth_range_offset
@@ -254,50 +386,30 @@ class DrawMixin:
                 return False
         return True
 
-    def _attrib_ranges_ok(self, cache, max_vertex, instances):
-        """Every enabled, consumed array can supply vertex max_vertex (divisor 0) and
-        instance instances-1 (divisor d): WebGL 1.0 §6.6 range checking."""
-        for loc in cache.attrib_regs:
-            a = self._vao.attribs[loc]
-            if not a.enabled:
-                continue
-            n = max_vertex + 1 if a.divisor == 0 else (instances - 1) // a.divisor + 1
-            if n <= 0:
-                continue
-            need = a.offset + (n - 1) * a.effective_stride() + a.element_bytes()
-            if need > a.buffer._data.size:
-                return False
-        return True
-
-    def _zero_divisor_ok(self, cache, angle):
-        """ANGLE_instanced_arrays (what ANGLE validates for its instanced draws, for
-        Direct3D 9's sake): some attribute location the program consumes must have
-        divisor 0, else INVALID_OPERATION.  `angle` is False for the other draws."""
-        return not angle or any(self._vao.attribs[loc].divisor == 0
-                                for loc in cache.attrib_regs)
-
     def _draw_arrays(self, mode, first, count, instances, angle=False):
-        mode, first = args.uint32(mode), args.int32(first)
-        count, instances = args.int32(count), args.int32(instances)
+        if not _plain(mode, first, count, instances):
+            mode, first = args.uint32(mode), args.int32(first)
+            count, instances = args.int32(count), args.int32(instances)
         if mode not in MODES:
             return self._error(GL.INVALID_ENUM)
         if first < 0 or count < 0 or instances < 0:
             return self._error(GL.INVALID_VALUE)
-        ex = self._draw_program()
-        if ex is None:
+        setup = self._draw_program()
+        if setup is None:
             return
-        if not self._zero_divisor_ok(ex.draw_cache, angle):
+        if angle and not setup.zero_divisor:
             return self._error(GL.INVALID_OPERATION)
         if count == 0 or instances == 0:
-            self._last_stats = ffi.new("pgl_stats *")
+            self._last_stats = _NOTHING_DRAWN
             return
-        if not self._attrib_ranges_ok(ex.draw_cache, first + count - 1, instances):
+        if not setup.ranges_ok(first + count - 1, instances):
             return self._error(GL.INVALID_OPERATION)
-        self._run_draw(ex, mode, first, count, instances, 0, None)
+        self._run_draw(setup, mode, first, count, instances, 0, None)
 
     def _draw_elements(self, mode, count, type, offset, instances, angle=False):
-        mode, count, type = args.uint32(mode), args.int32(count), args.uint32(type)
-        offset, instances = args.int64(offset), args.int32(instances)
+        if not _plain(mode, count, type, offset, instances):
+            mode, count, type = args.uint32(mode), args.int32(count), args.uint32(type)
+            offset, instances = args.int64(offset), args.int32(instances)
         if mode not in MODES:
             return self._error(GL.INVALID_ENUM)
         # UNSIGNED_INT indices need OES_element_index_uint in WebGL 1 (core in WebGL 2).
@@ -309,24 +421,27 @@ class DrawMixin:
         dtype = INDEX_TYPES[type]
         if offset % dtype.itemsize:      # WebGL 1.0 §6.4
             return self._error(GL.INVALID_OPERATION)
-        ex = self._draw_program()
-        if ex is None:
+        setup = self._draw_program()
+        if setup is None:
             return
         eb = self._vao.element_buffer
-        if eb is None or not self._zero_divisor_ok(ex.draw_cache, angle):
+        if eb is None or (angle and not setup.zero_divisor):
+            # ANGLE_instanced_arrays (what ANGLE validates for its instanced draws, for
+            # Direct3D 9's sake): some attribute location the program consumes must
+            # have divisor 0.  `angle` is False for the other draws.
             return self._error(GL.INVALID_OPERATION)
         if count == 0 or instances == 0:
-            self._last_stats = ffi.new("pgl_stats *")
+            self._last_stats = _NOTHING_DRAWN
             return
         if offset + count * dtype.itemsize > eb._data.size:
             return self._error(GL.INVALID_OPERATION)
         max_index = self._max_index(eb, dtype, offset, count)
-        if not self._attrib_ranges_ok(ex.draw_cache, max_index, instances):
+        if not setup.ranges_ok(max_index, instances):
             return self._error(GL.INVALID_OPERATION)
         indices = eb._data[offset:offset + count * dtype.itemsize]
         if not self._webgl2:
             indices, dtype = _without_restart(indices, dtype)
-        self._run_draw(ex, mode, 0, count, instances, dtype.itemsize, indices)
+        self._run_draw(setup, mode, 0, count, instances, dtype.itemsize, indices)
 
     def _max_index(self, eb, dtype, offset, count):
         """The largest index read, primitive restart indices excluded in WebGL 2
@@ -342,31 +457,39 @@ class DrawMixin:
         return m
 
     # ------------------------------------------------------------ marshalling --
-    def _run_draw(self, ex, mode, first, count, instances, index_size, indices):
-        cache = ex.draw_cache
-        d = ffi.new("pgl_draw *")
-        d[0] = cache.template[0]
-        keep = []        # cffi views that must outlive pgl_draw_run
-        self._fill_attribs(d, cache, keep)
-        if self._depth_images:
+    def _run_draw(self, setup, mode, first, count, instances, index_size, indices):
+        ex = setup.ex
+        d = setup.d
+        fresh = d is None
+        if fresh:
+            d = ffi.new("pgl_draw *")
+            d[0] = setup.cache.template[0]
+            self._fill_attribs(d, setup.cache, setup.keep)
+        if ex.sampler_slots and self._depth_images:
             for _, tex in self._sampled_textures(ex):
                 sync_depth_texels(self, tex)    # depth rendered into a sampled texture
-        self._fill_textures(d, ex, keep)
+        if ex.sampler_slots:
+            self._fill_textures(d, ex)
+        if fresh:
+            # after the depth texels are synced, as surfaces of depth textures load
+            # from their texels
+            self._fill_surfaces(d, setup.cache, setup.fb)
+            self._fill_state(d, setup)
+            d.loop_budget = LOOP_BUDGET
+            setup.d = d
         d.mode, d.first, d.count, d.instance_count = mode, first, count, instances
         d.index_size = index_size
         if indices is not None:
-            p = ffi.from_buffer("uint8_t[]", indices)
-            keep.append(p)
+            p = ffi.from_buffer("uint8_t[]", indices)    # alive until the call returns
             d.indices, d.indices_size = p, indices.size
-        fb = self._framebuffer(GL.DRAW_FRAMEBUFFER)
-        self._fill_surfaces(d, cache, fb)
-        self._fill_state(d, fb)
-        d.loop_budget = LOOP_BUDGET
         status = lib.pgl_draw_run(d)
-        del keep
-        self._last_stats = ffi.new("pgl_stats *", d.stats)
-        fb.written(color=True, depth=bool(d.depth_test and d.depth_mask),
-                   stencil=bool(d.stencil_test))
+        if indices is not None:        # no pointer into a freed array stays in d
+            d.indices, d.indices_size = ffi.NULL, 0
+        # the statistics are read from d when asked for: the next draw that reaches
+        # the pipeline with d rewrites them, and is then the last draw
+        self._last_stats = d
+        setup.fb.written(color=True, depth=setup.depth_written,
+                         stencil=setup.stencil_written)
         if status == lib.PGL_ERR_LOOP_BUDGET:
             self._lose_context()
         elif status == lib.PGL_ERR_OUT_OF_MEMORY:
@@ -406,10 +529,12 @@ class DrawMixin:
             else:
                 surface.fill(field)
 
-    def _fill_state(self, d, fb):
+    def _fill_state(self, d, setup):
+        """The fixed-function fields of d, for the framebuffer of DrawSetup setup;
+        sets the setup's depth_written and stencil_written."""
         st = self._state
         caps = st.caps
-        has_depth, has_stencil = fb.depth_bits() > 0, fb.stencil_bits() > 0
+        fb = setup.fb
         d.viewport = st.viewport
         d.depth_range = st.depth_range
         d.cull_enable, d.cull_face, d.front_face = caps[GL.CULL_FACE], st.cull_face, \
@@ -420,9 +545,13 @@ class DrawMixin:
         d.scissor_enable, d.scissor = caps[GL.SCISSOR_TEST], st.scissor
         # ES 3.0 §4.1.5/§4.1.6: without a depth (stencil) buffer the test always passes
         # and nothing is written, i.e. the stage does not exist.
-        d.depth_test = caps[GL.DEPTH_TEST] and has_depth
-        d.depth_func, d.depth_mask = st.depth_func, st.depth_mask and has_depth
-        d.stencil_test = caps[GL.STENCIL_TEST] and has_stencil
+        depth_test = caps[GL.DEPTH_TEST] and setup.has_depth
+        depth_mask = st.depth_mask and setup.has_depth
+        stencil_test = caps[GL.STENCIL_TEST] and setup.has_stencil
+        d.depth_test, d.depth_func, d.depth_mask = depth_test, st.depth_func, depth_mask
+        d.stencil_test = stencil_test
+        setup.depth_written = bool(depth_test and depth_mask)
+        setup.stencil_written = bool(stencil_test)
         for i, f in enumerate(st.stencil):
             s = d.stencil_face[i]
             s.func, s.ref = f.func, min(max(f.ref, 0), 255)   # ES 3.0 §4.1.5: clamped
@@ -435,8 +564,7 @@ class DrawMixin:
         # ES 3.0 §4.1.7: the constant color is clamped for a fixed-point buffer.
         # DEVIATION: one constant serves every draw buffer, so with a float buffer
         # among them it is left unclamped for all.
-        fmts = [fb.draw_format(i) for i in range(lib.PGL_MAX_DRAW_BUFFERS)]
-        fixed = all(f.kind != "float" for f in fmts if f is not None)
+        fixed = all(f.kind != "float" for f in setup.formats if f is not None)
         d.blend_color = [args.clamp01(v) if fixed else v for v in st.blend_color]
         mask = [int(m) for m in st.color_mask]
         if fb.is_default and not fb.has_alpha:

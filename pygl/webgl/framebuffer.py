@@ -76,6 +76,11 @@ class DefaultFramebuffer:
     def status(self):
         return GL.FRAMEBUFFER_COMPLETE
 
+    def layout_key(self):
+        """What a draw's cached setup (draw.py DrawSetup) depends on here: the surfaces
+        (resize replaces them) and the draw buffers; the formats are fixed."""
+        return (self._color, self._depth, self._stencil, tuple(self._draw_buffers))
+
     def read_surface(self):
         return self._color if self._read_buffer == GL.BACK else None
 

@@ -15,7 +15,8 @@ of its own and makes any two of the three depth/stencil points UNSUPPORTED (WebG
 depth texture images through depth_attachments.py.
 
 Completeness (status) is computed on each call from the attached images, so any
-change to an image (texImage2D, renderbufferStorage, deleteTexture) is seen at once.
+change to an image (texImage2D, renderbufferStorage, deleteTexture) is seen at once;
+draws reuse theirs while layout_key() is unchanged.
 """
 from .. import constants as GL
 from . import args
@@ -192,6 +193,28 @@ class WebGLFramebuffer(WebGLObject):
         if any(a.same_image(b) for i, a in enumerate(colors) for b in colors[i + 1:]):
             return GL.FRAMEBUFFER_UNSUPPORTED
         return GL.FRAMEBUFFER_COMPLETE
+
+    def layout_key(self):
+        """What status() and the surfaces depend on here, for a draw's cached setup
+        (draw.py DrawSetup): the draw buffers and, per attachment point, the
+        Attachment (a new one for every framebufferTexture* / framebufferRenderbuffer)
+        with the texture image it names (texImage* and texStorage* make new images;
+        a TextureImage never changes its size or format) or the renderbuffer's
+        storage (renderbufferStorage replaces it).  None when a depth or stencil
+        texture image is attached: its surfaces reload from the texels whenever the
+        texture changed (depth_attachments.py), so every draw asks for them afresh."""
+        key = [tuple(self._draw_buffers)]
+        for point, att in self._attachments.items():
+            obj = att.obj
+            if isinstance(obj, WebGLTexture):
+                img = obj._images.get((att.face, att.level))
+                if img is not None and (depth_bits(img.fmt) or stencil_bits(img.fmt)):
+                    return None
+                key.append((point, att, img))
+            else:
+                key.append((point, att, obj._fmt, obj._width, obj._height, obj._samples,
+                            obj._color, obj._depth, obj._stencil))
+        return tuple(key)
 
     def _attachment_complete(self, point, att):
         """ES 3.0 §4.4.4.1 attachment completeness (WebGL 1.0 §6.6 for the points)."""

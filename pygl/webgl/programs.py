@@ -47,6 +47,9 @@ class Executable:
         self.uniforms = {u.name: u for u in linked.uniforms if u.block_index < 0}
         self.attributes = {a.name: a for a in linked.attributes}
         self.draw_cache = None        # draw.py's per-executable C pieces
+        self.setups = {}              # draw.py's DrawSetups: framebuffer -> the last
+        self.sampler_slots = None     # textures.py _sampler_bindings' per-link table
+        self.texture_table = None     # textures.py _fill_textures' last table
         # uniformBlockBinding state: every link resets the bindings to 0 (ES 3.0
         # §2.12.6.3: the initial binding of every block)
         self.block_bindings = [0] * len(linked.uniform_blocks)

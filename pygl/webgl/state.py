@@ -86,6 +86,10 @@ class GLState:
         if webgl2:
             self.pixel_store.update({p: 0 for p in _PACK_2_COUNTS})
         self.active_texture = GL.TEXTURE0
+        # Bumped by every setter of state a draw reads (caps, viewport, scissor, depth,
+        # stencil, blending, masks, rasterization): draw.py's DrawSetup is reused while
+        # it is unchanged.  Only this file's setters write those fields.
+        self.version = 0
 
 
 class StateMixin:
@@ -102,6 +106,7 @@ class StateMixin:
         if cap not in self._state.caps:
             return self._error(GL.INVALID_ENUM)
         self._state.caps[cap] = on
+        self._state.version += 1
 
     def isEnabled(self, cap):
         cap = args.uint32(cap)
@@ -117,18 +122,21 @@ class StateMixin:
             return self._error(GL.INVALID_VALUE)
         # ES 3.0 §2.13.1: width and height are clamped to MAX_VIEWPORT_DIMS.
         self._state.viewport = [x, y, min(w, MAX_VIEWPORT_DIM), min(h, MAX_VIEWPORT_DIM)]
+        self._state.version += 1
 
     def scissor(self, x, y, width, height):
         x, y, w, h = (args.int32(v) for v in (x, y, width, height))
         if w < 0 or h < 0:
             return self._error(GL.INVALID_VALUE)
         self._state.scissor = [x, y, w, h]
+        self._state.version += 1
 
     def depthRange(self, zNear, zFar):
         n, f = args.float32(zNear), args.float32(zFar)
         if n > f:   # WebGL 1.0 §6.12: near > far is INVALID_OPERATION
             return self._error(GL.INVALID_OPERATION)
         self._state.depth_range = [args.clamp01(n), args.clamp01(f)]
+        self._state.version += 1
 
     # ------------------------------------------------------------------ depth --
     def depthFunc(self, func):
@@ -136,9 +144,11 @@ class StateMixin:
         if func not in COMPARE_FUNCS:
             return self._error(GL.INVALID_ENUM)
         self._state.depth_func = func
+        self._state.version += 1
 
     def depthMask(self, flag):
         self._state.depth_mask = args.boolean(flag)
+        self._state.version += 1
 
     def clearDepth(self, depth):
         self._state.clear_depth = args.clamp01(args.float32(depth))
@@ -165,6 +175,7 @@ class StateMixin:
             return self._error(GL.INVALID_ENUM)
         for f in faces:
             f.func, f.ref, f.value_mask = func, ref, mask
+        self._state.version += 1
 
     def stencilOp(self, fail, zfail, zpass):
         self.stencilOpSeparate(GL.FRONT_AND_BACK, fail, zfail, zpass)
@@ -179,6 +190,7 @@ class StateMixin:
             return self._error(GL.INVALID_ENUM)
         for f in faces:
             f.sfail, f.dpfail, f.dppass = ops
+        self._state.version += 1
 
     def stencilMask(self, mask):
         self.stencilMaskSeparate(GL.FRONT_AND_BACK, mask)
@@ -190,6 +202,7 @@ class StateMixin:
             return
         for f in faces:
             f.write_mask = mask
+        self._state.version += 1
 
     def clearStencil(self, s):
         self._state.clear_stencil = args.int32(s)
@@ -207,6 +220,7 @@ class StateMixin:
         if rgb not in allowed or alpha not in allowed:
             return self._error(GL.INVALID_ENUM)
         self._state.blend_eq = [rgb, alpha]
+        self._state.version += 1
 
     def blendFunc(self, sfactor, dfactor):
         self.blendFuncSeparate(sfactor, dfactor, sfactor, dfactor)
@@ -223,14 +237,17 @@ class StateMixin:
                 or (f[0] in _CONST_ALPHA and f[1] in _CONST_COLOR)):
             return self._error(GL.INVALID_OPERATION)
         self._state.blend_func = f
+        self._state.version += 1
 
     def blendColor(self, red, green, blue, alpha):
         c = [args.float32(v) for v in (red, green, blue, alpha)]
         # GLclampf in WebGL 1 (ES 2.0 clamps on entry); ES 3.0 stores it unclamped.
         self._state.blend_color = c if self._webgl2 else list(map(args.clamp01, c))
+        self._state.version += 1
 
     def colorMask(self, red, green, blue, alpha):
         self._state.color_mask = [args.boolean(v) for v in (red, green, blue, alpha)]
+        self._state.version += 1
 
     def clearColor(self, red, green, blue, alpha):
         c = [args.float32(v) for v in (red, green, blue, alpha)]
@@ -242,25 +259,30 @@ class StateMixin:
         if mode not in FACES:
             return self._error(GL.INVALID_ENUM)
         self._state.cull_face = mode
+        self._state.version += 1
 
     def frontFace(self, mode):
         mode = args.uint32(mode)
         if mode not in (GL.CW, GL.CCW):
             return self._error(GL.INVALID_ENUM)
         self._state.front_face = mode
+        self._state.version += 1
 
     def lineWidth(self, width):
         w = args.float32(width)
         if not w > 0.0:       # also NaN
             return self._error(GL.INVALID_VALUE)
         self._state.line_width = w
+        self._state.version += 1
 
     def polygonOffset(self, factor, units):
         self._state.polygon_offset = [args.float32(factor), args.float32(units)]
+        self._state.version += 1
 
     def sampleCoverage(self, value, invert):
         self._state.sample_coverage = [args.clamp01(args.float32(value)),
                                        args.boolean(invert)]
+        self._state.version += 1
 
     def hint(self, target, mode):
         target, mode = args.uint32(target), args.uint32(mode)

@@ -129,10 +129,11 @@ class WebGLTexture(WebGLObject):
 
 
 class WebGLSampler(WebGLObject):
-    __slots__ = ("_params",)
+    __slots__ = ("_params", "_version")
 
     def __init__(self, ctx):
         super().__init__(ctx)
+        self._version = 0            # bumped by samplerParameter: draw-side caches
         self._params = {k: v for k, v in DEFAULT_PARAMS.items()
                         if k not in (GL.TEXTURE_BASE_LEVEL, GL.TEXTURE_MAX_LEVEL)}
 
@@ -829,33 +830,64 @@ class TextureMixin:
     def _sampler_bindings(self, ex):
         """[(word index, unit, (target, kind, shadow))] of the program's sampler
         uniforms, or None when two sampler types share a unit (ES 3.0 §2.11.7 /
-        WebGL: INVALID_OPERATION at draw)."""
+        WebGL: INVALID_OPERATION at draw).  The units are read from the uniform words
+        at each call (uniform1i changes them); which words are samplers is fixed at
+        link time and listed once per executable (ex.sampler_slots)."""
+        slots = ex.sampler_slots
+        if slots is None:
+            slots = ex.sampler_slots = [
+                (u.offset + i * u.stride, u.type, SAMPLER_TYPES[u.type])
+                for u in ex.linked.uniforms
+                if u.base_type == "sampler" and u.type in SAMPLER_TYPES
+                for i in range(u.size)]
+        if not slots:
+            return []
         out, seen = [], {}
-        for u in ex.linked.uniforms:
-            if u.base_type != "sampler":
-                continue
-            st = SAMPLER_TYPES.get(u.type)
-            if st is None:
-                continue
-            for i in range(u.size):
-                word = u.offset + i * u.stride
-                unit = int(ex.uniform_words[word])
-                if seen.setdefault(unit, u.type) != u.type:
-                    return None
-                out.append((word, unit, st))
+        words = ex.uniform_words
+        for word, utype, st in slots:
+            unit = int(words[word])
+            if seen.setdefault(unit, utype) != utype:
+                return None
+            out.append((word, unit, st))
         return out
 
-    def _fill_textures(self, d, ex, keep):
+    def _fill_textures(self, d, ex):
         """Points both stages' pgl_program at a table of the bound textures the program
-        samples, completeness decided per ES 3.0 §3.8.13 and the sampler type."""
-        samplers = self._sampler_bindings(ex)
+        samples, completeness decided per ES 3.0 §3.8.13 and the sampler type.
+
+        The table is kept on the executable (ex.texture_table, with the cffi views
+        its level pointers are) and reused while what it was made from holds: the
+        units the sampler uniforms name, the texture bound at each (its _version
+        counts every image, parameter and content change, draws into it included),
+        the sampler object bound there (its _version counts samplerParameter calls)
+        and the enabled extensions (OES_texture_float_linear)."""
+        # (a program without samplers, known once _sampler_bindings listed them, has
+        # no table to fill)
+        samplers = self._sampler_bindings(ex) if ex.sampler_slots != [] else None
         if not samplers:
             return
         nunits = len(self._tex_units)
         used = [s for s in samplers if s[1] < nunits]
+        bound = []
+        for _, unit, (target, _, _) in used:
+            tex = self._tex_units[unit].get(target)
+            sampler = self._sampler_units[unit]
+            bound.append((tex, None if tex is None else tex._version,
+                          sampler, None if sampler is None else sampler._version))
+        key = (tuple(used), tuple(bound), self._extensions_on)
+        cached = ex.texture_table
+        if cached is None or cached[0] != key:
+            cached = ex.texture_table = (key,) + self._texture_table(used)
+        _, table, size, _ = cached
+        for prog in (d.vs, d.fs):
+            prog.textures, prog.ntextures = table, size
+
+    def _texture_table(self, used):
+        """(table, its size, the cffi views it points into) for the sampler bindings
+        `used`."""
         size = (max([s[1] for s in used], default=0) + 1) * lib.PGL_TEX_TARGETS
         table = ffi.new("pgl_texture[]", size)
-        keep.append(table)
+        keep = []
         for _, unit, (target, kind, shadow) in used:
             tex = self._tex_units[unit].get(target)
             if tex is None:
@@ -866,8 +898,7 @@ class TextureMixin:
                 params.update(sampler._params)
             self._describe(table[unit * lib.PGL_TEX_TARGETS + TARGET_INDEX[target]], tex,
                            params, kind, shadow, keep)
-        for prog in (d.vs, d.fs):
-            prog.textures, prog.ntextures = table, size
+        return table, size, keep
 
     def _describe(self, t, tex, params, kind, shadow, keep):
         levels, complete = self._completeness(tex, params, kind, shadow)
@@ -1126,6 +1157,7 @@ class Texture2Mixin:
         v = self._check_param(SAMPLING_PARAMS_2, pname, value)
         if v is not None:
             sampler._params[pname] = v
+            sampler._version += 1
 
     def getSamplerParameter(self, sampler, pname):
         sampler = args.obj(sampler, WebGLSampler, "getSamplerParameter", nullable=False)

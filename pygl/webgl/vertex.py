@@ -59,6 +59,9 @@ class VertexArrayState:
     def __init__(self):
         self.attribs = [AttribState() for _ in range(MAX_VERTEX_ATTRIBS)]
         self.element_buffer = None
+        # Bumped by every change to self.attribs (only this file writes them): draw.py's
+        # DrawSetup is reused while it is unchanged.  The element buffer is read per draw.
+        self.version = 0
 
     def detach_buffer(self, buffer):
         if self.element_buffer is buffer:
@@ -66,6 +69,7 @@ class VertexArrayState:
         for a in self.attribs:
             if a.buffer is buffer:
                 a.buffer = None
+        self.version += 1
 
 
 class CurrentAttrib:
@@ -80,6 +84,9 @@ class CurrentAttrib:
 class VertexMixin:
     """The WebGL 1 vertex attribute calls."""
 
+    # bumped by every current-value change (draw.py's DrawSetup holds while unchanged)
+    _current_attribs_version = 0
+
     def _attrib_index(self, index):
         index = args.uint32(index)
         if index >= MAX_VERTEX_ATTRIBS:
@@ -91,11 +98,13 @@ class VertexMixin:
         index = self._attrib_index(index)
         if index is not None:
             self._vao.attribs[index].enabled = True
+            self._vao.version += 1
 
     def disableVertexAttribArray(self, index):
         index = self._attrib_index(index)
         if index is not None:
             self._vao.attribs[index].enabled = False
+            self._vao.version += 1
 
     def vertexAttribPointer(self, index, size, type, normalized, stride, offset):
         self._attrib_pointer(index, size, type, args.boolean(normalized), stride, offset,
@@ -126,6 +135,7 @@ class VertexMixin:
         a = self._vao.attribs[index]
         a.size, a.type, a.normalized, a.integer = size, type, normalized, integer
         a.stride, a.offset, a.buffer = stride, offset, buffer
+        self._vao.version += 1
 
     def _set_current(self, index, values, dtype, base):
         index = self._attrib_index(index)
@@ -134,6 +144,7 @@ class VertexMixin:
         cur = self._current_attribs[index]
         cur.words = np.array(values, dtype=dtype).view(np.uint32)
         cur.base = base
+        self._current_attribs_version += 1
 
     def _float_values(self, n, values):
         return [args.float32(v) for v in values] + [0.0, 0.0, 1.0][n - 1:]
@@ -238,6 +249,7 @@ class Vertex2Mixin:
         divisor = args.uint32(divisor)
         if index is not None:
             self._vao.attribs[index].divisor = divisor
+            self._vao.version += 1
 
     def createVertexArray(self):
         return WebGLVertexArrayObject(self, VertexArrayState())
