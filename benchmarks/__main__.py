@@ -312,7 +312,7 @@ def main():
     from conformance.reference import Canvas as ReferenceCanvas
 
     lp_threads = os.environ.get("LP_NUM_THREADS", str(os.cpu_count()))
-    # csrc/pgl_bands.c: PYGL_THREADS, else the online CPU count capped at 8
+    # pygl/_core.py draw_threads: PYGL_THREADS, else the CPU count capped at 8
     our_threads = os.environ.get("PYGL_THREADS", str(min(os.cpu_count(), 8)))
     print(f"{args.size}x{args.size}, antialias off, median of {args.frames} frames; "
           f"threads: llvmpipe {lp_threads} (LP_NUM_THREADS), pygl {our_threads} (PYGL_THREADS)")

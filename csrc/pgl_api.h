@@ -358,6 +358,9 @@ typedef struct {
     pgl_surface stencil;             /* format NONE = no stencil buffer */
 
     int64_t loop_budget;             /* back edges allowed per shader batch */
+    int32_t threads;                 /* threads the draw may use (1 .. 32; more are
+                                        clamped); 0: PYGL_THREADS, else the online CPU
+                                        count capped at 8, looked up by C */
     pgl_stats stats;                 /* out */
 } pgl_draw;
 

@@ -87,7 +87,7 @@ static const size_t PRIM_HEAD = offsetof(pgl_prim, a0);
 int32_t pgl_bands_begin(pgl_backend *b)
 {
     b->bands = NULL;
-    int32_t n = pgl_thread_count();
+    int32_t n = pgl_thread_count(b->d);
     if (n <= 1 || b->clip[3] - b->clip[1] <= PGL_BAND_ROWS)
         return PGL_OK;   /* one thread: b rasterizes as it goes */
     pgl_bands *bs = calloc(1, sizeof *bs);

@@ -292,7 +292,7 @@ static int32_t allocate(pgl_draw *d, pgl_front *f, draw_storage *s)
     f->rec_words = (size_t)PGL_REC_VARY + (size_t)d->nvarying;
     uint64_t nrec = (uint64_t)s->vl.nrec;
     int64_t most = s->vl.nrec / PGL_MIN_THREAD_VERTICES;
-    int32_t n = pgl_thread_count();
+    int32_t n = pgl_thread_count(d);
     s->nthreads = most < n ? (most > 1 ? (int32_t)most : 1) : n;
     s->regs = alloc_array((uint64_t)s->nthreads * (uint64_t)d->vs.nregs * PGL_LANES,
                           sizeof *s->regs);

@@ -27,11 +27,15 @@ enum {
     PGL_DEFAULT_MAX_THREADS = 8
 };
 
-/* The environment variable PYGL_THREADS (read at each call; an integer 1 ..
- * PGL_MAX_THREADS, larger ones are clamped, anything else is ignored), else the online
- * CPU count capped at PGL_DEFAULT_MAX_THREADS. */
-static inline int32_t pgl_thread_count(void)
+/* d->threads when the caller chose (pygl does, per draw: the lookup below reads a
+ * file under /sys, about 5 us, which would be half of a small draw's cost), else the
+ * environment variable PYGL_THREADS (an integer 1 .. PGL_MAX_THREADS, larger ones are
+ * clamped, anything else is ignored), else the online CPU count capped at
+ * PGL_DEFAULT_MAX_THREADS. */
+static inline int32_t pgl_thread_count(const pgl_draw *d)
 {
+    if (d->threads >= 1)
+        return d->threads < PGL_MAX_THREADS ? d->threads : PGL_MAX_THREADS;
     const char *env = getenv("PYGL_THREADS");
     if (env && *env) {
         char *end;

@@ -26,7 +26,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from .. import constants as GL
-from .._core import ffi, lib
+from .._core import draw_threads, ffi, lib
 from . import args
 from .buffers import bound_range
 from .depth_attachments import sync_depth_texels
@@ -482,6 +482,7 @@ class DrawMixin:
         if indices is not None:
             p = ffi.from_buffer("uint8_t[]", indices)    # alive until the call returns
             d.indices, d.indices_size = p, indices.size
+        d.threads = draw_threads()
         status = lib.pgl_draw_run(d)
         if indices is not None:        # no pointer into a freed array stays in d
             d.indices, d.indices_size = ffi.NULL, 0
