@@ -1,5 +1,6 @@
 /* pgl_texture.h -- what the shader VM (pgl_vm.c) calls in the texture sampler
- * (pgl_texture.c).  Internal to C; the texture descriptors themselves are the
+ * (pgl_texture.c, its fast paths in pgl_texture_fast.c; what those two share is
+ * pgl_sampler.h).  Internal to C; the texture descriptors themselves are the
  * pgl_texture structs of pgl_api.h. */
 #ifndef PGL_TEXTURE_H
 #define PGL_TEXTURE_H

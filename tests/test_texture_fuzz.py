@@ -20,7 +20,8 @@ def test_texture_ops_stay_inside_their_buffers(tmp_path):
     cmd = [cc, "-std=c11", "-O1", "-g", "-fsanitize=address,undefined",
            "-fno-sanitize-recover=all", "-ffp-contract=off", "-I", CSRC,
            os.path.join(HERE, "test_texture_fuzz.c"), os.path.join(CSRC, "pgl_texture.c"),
-           os.path.join(CSRC, "pgl_vm.c"), "-lm", "-o", str(exe)]
+           os.path.join(CSRC, "pgl_texture_fast.c"), os.path.join(CSRC, "pgl_vm.c"), "-lm",
+           "-o", str(exe)]
     build = subprocess.run(cmd, capture_output=True, text=True)
     if build.returncode != 0:
         if "sanitize" in build.stderr or "asan" in build.stderr.lower():

@@ -1,7 +1,7 @@
 /* test_texture_speed_paths.c -- the UNORM8 2D and cube fast paths of
- * csrc/pgl_texture.c against the general path, built with AddressSanitizer + UBSan by
- * tests/test_texture_speed_paths.py (with SSE2, with -DPGL_TEX_NO_FMA, with
- * -DPGL_TEX_NO_SSE2).
+ * csrc/pgl_texture_fast.c against the general path of csrc/pgl_texture.c, built (both
+ * files) with AddressSanitizer + UBSan by tests/test_texture_speed_paths.py (with
+ * SSE2, with -DPGL_TEX_NO_FMA, with -DPGL_TEX_NO_SSE2).
  *
  * Each case is a random texture a fast path takes (2D or, every other case, a cube
  * map; UNORM8, a mip chain of random non-power-of-two sizes, any filter pair, REPEAT /

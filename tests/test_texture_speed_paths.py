@@ -1,6 +1,6 @@
-"""The texture sampler's UNORM8 2D and cube fast paths (csrc/pgl_texture.c) give bit
-for bit what its general path gives, for any coordinate and LOD, whatever the batch size
-or thread count, and read nothing outside the levels.
+"""The texture sampler's UNORM8 2D and cube fast paths (csrc/pgl_texture_fast.c) give
+bit for bit what its general path (csrc/pgl_texture.c) gives, for any coordinate and
+LOD, whatever the batch size or thread count, and read nothing outside the levels.
 
 tests/test_texture_speed_paths.c compares the two paths lane by lane under ASan and
 UBSan (built with SSE2 and the cube filter's FMA3 variant, with SSE2 alone,
@@ -32,8 +32,8 @@ def test_fast_path_equals_general_path_lane_by_lane(tmp_path, defines):
     cmd = [cc, "-std=c11", "-O1", "-g", "-fsanitize=address,undefined",
            "-fno-sanitize-recover=all", "-ffp-contract=off", *defines, "-I", CSRC,
            os.path.join(HERE, "test_texture_speed_paths.c"),
-           os.path.join(CSRC, "pgl_texture.c"), os.path.join(CSRC, "pgl_vm.c"),
-           "-lm", "-o", str(exe)]
+           os.path.join(CSRC, "pgl_texture.c"), os.path.join(CSRC, "pgl_texture_fast.c"),
+           os.path.join(CSRC, "pgl_vm.c"), "-lm", "-o", str(exe)]
     build = subprocess.run(cmd, capture_output=True, text=True)
     if build.returncode != 0:
         if "sanitize" in build.stderr or "asan" in build.stderr.lower():
