@@ -229,8 +229,9 @@ def _into_msaa_canvas(gl, canvas):
 
 
 register("blit_into_antialiased_canvas_fails", _into_msaa_canvas,
-         attrs={"antialias": True}, tol=64, tol_pixels=0,
-         why="the canvas is antialiased (nothing is drawn at an edge: 0 pixels may differ)")
+         attrs={"antialias": True},
+         why="an MSAA canvas on purpose: the multisampled draw framebuffer refuses the "
+             "blit (exact: nothing is drawn)")
 
 
 def _integer_blit(gl, canvas):

@@ -839,6 +839,11 @@ def _attachment_queries(gl, canvas):
         for p in (_PNAMES if kind != gl.NONE else _PNAMES[:1]):
             if kind == gl.RENDERBUFFER and "TEXTURE" in p:
                 continue
+            # ES 3.0 6.1.13 gives stencil no component type ("only color buffers may
+            # have integer components"): Mesa answers desktop GL's INDEX, ANGLE
+            # UNSIGNED_NORMALIZED (its format table), pygl UNSIGNED_INT; not compared
+            if point == gl.STENCIL_ATTACHMENT and p == "COMPONENT_TYPE":
+                continue
             v = gl.getFramebufferAttachmentParameter(
                 gl.FRAMEBUFFER, point, getattr(gl, "FRAMEBUFFER_ATTACHMENT_" + p))
             out += [-1 if v is None else int(v), gl.getError()]

@@ -585,9 +585,10 @@ def component_type(fmt, point):
     """FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE (ES 3.0 §6.1.13, which gives no type for
     stencil).  Mesa answers desktop GL's INDEX for STENCIL_INDEX8 and for the stencil
     of DEPTH32F_STENCIL8, and the packed format's type (UNSIGNED_NORMALIZED) for the
-    stencil of DEPTH24_STENCIL8.  DEVIATION: INDEX is no ES / WebGL value; those two
-    say UNSIGNED_INT here, as ANGLE's format table does (and the conformance
-    reference adapter maps it)."""
+    stencil of DEPTH24_STENCIL8; ANGLE answers UNSIGNED_NORMALIZED.  DEVIATION: INDEX
+    is no ES / WebGL value, so those two say UNSIGNED_INT here (the stencil index is
+    an unsigned integer); the conformance cases do not compare the stencil's type,
+    since no specification defines it."""
     if fmt.kind == "stencil" or (point == GL.STENCIL_ATTACHMENT and fmt.bits[0] == 32):
         return GL.UNSIGNED_INT
     return {"int": GL.INT, "uint": GL.UNSIGNED_INT, "float": GL.FLOAT,
