@@ -344,10 +344,15 @@ int32_t pgl_color_layout_of(const pgl_surface *s, pgl_color_layout *l)
             l->bits[c] = s->encoding == PGL_ENC_UNORM ? channel_bits(s->bits[c], 1, 8, 8) : 8;
             if (l->bits[c] < 8 && ((l->present >> c) & 1u))
                 l->cls = PGL_CL_UNORM8_LOW;
+            if (l->bits[c] >= 8) {   /* identities (every draw builds them: keep it cheap) */
+                for (uint32_t u = 0; u < 256; u++)
+                    l->requant[c][u] = l->blend_dst[c][u] = (uint8_t)u;
+                continue;
+            }
             for (uint32_t u = 0; u < 256; u++) {
                 uint32_t k = pgl_scale_bits(u, 8, l->bits[c]);
-                l->requant[c][u] = l->bits[c] < 8 ? pgl_expand8(k, l->bits[c]) : (uint8_t)u;
-                l->blend_dst[c][u] = (uint8_t)(l->bits[c] < 8 ? pgl_replicate(k, l->bits[c], 8) : u);
+                l->requant[c][u] = pgl_expand8(k, l->bits[c]);
+                l->blend_dst[c][u] = (uint8_t)pgl_replicate(k, l->bits[c], 8);
             }
         }
         break;
