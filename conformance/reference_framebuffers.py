@@ -81,6 +81,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import gles3
+from .reference_pixels import _pixel_bytes
 
 E = gles3.ENUMS
 # desktop-only enums the queries need (not WebGL enums)
@@ -620,7 +621,6 @@ class FramebufferMixin:
 
     def _pack_bytes(self, width, height, format, type):
         """Bytes readPixels writes up to the last pixel (ES 3.0 4.3.2 pack rules)."""
-        from .reference import _pixel_bytes
         if width <= 0 or height <= 0:
             return 0
         bpp, elem = _pixel_bytes(format, type)
