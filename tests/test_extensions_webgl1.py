@@ -863,3 +863,75 @@ def test_a_context_lost_to_a_runaway_loop_may_be_restored():
     ext.restoreContext()
     assert not gl.isContextLost()
     assert gl.getSupportedExtensions() is not None
+
+
+def _restore(gl):
+    ext = gl.getExtension("WEBGL_lose_context")
+    ext.loseContext()
+    ext.restoreContext()
+    assert not gl.isContextLost() and err(gl) == GL.NO_ERROR
+
+
+def test_restore_leaves_other_contexts_objects_alone():
+    gl, other = context(kind="webgl"), context(kind="webgl")
+    tex, buf = other.createTexture(), other.createBuffer()
+    other.bindTexture(other.TEXTURE_2D, tex)
+    other.bindBuffer(other.ARRAY_BUFFER, buf)
+    prog = program(other, VS_QUAD, FS_GREEN, {"pos": 0})
+    vao_ext = other.getExtension("OES_vertex_array_object")
+    vao = vao_ext.createVertexArrayOES()
+    _restore(gl)
+    # the other context's objects, extension and state are as they were ...
+    assert other.isTexture(tex) and other.isBuffer(buf) and other.isProgram(prog)
+    assert other.getParameter(other.TEXTURE_BINDING_2D) is tex
+    assert other.getParameter(other.CURRENT_PROGRAM) is prog
+    vao_ext.bindVertexArrayOES(vao)
+    assert vao_ext.isVertexArrayOES(vao)
+    assert other.getParameter(vao_ext.VERTEX_ARRAY_BINDING_OES) is vao
+    vao_ext.bindVertexArrayOES(None)
+    _quad(other)
+    assert np.all(pixels(other) == [0, 255, 0, 255]) and err(other) == GL.NO_ERROR
+    # ... and still not the restored context's, though both are of a first epoch now
+    _restore(other)
+    assert not gl.isTexture(tex) and err(gl) == GL.NO_ERROR
+    new_tex = gl.createTexture()
+    other.bindTexture(other.TEXTURE_2D, new_tex)
+    assert err(other) == GL.INVALID_OPERATION and not other.isTexture(new_tex)
+    gl.bindTexture(gl.TEXTURE_2D, new_tex)
+    assert gl.isTexture(new_tex) and err(gl) == GL.NO_ERROR
+
+
+def test_old_extension_objects_do_nothing_after_a_restore():
+    gl = context(kind="webgl")
+    old_vao_ext = gl.getExtension("OES_vertex_array_object")
+    old_inst = gl.getExtension("ANGLE_instanced_arrays")
+    old_db = gl.getExtension("WEBGL_draw_buffers")
+    _restore(gl)
+    vao_ext = gl.getExtension("OES_vertex_array_object")
+    inst = gl.getExtension("ANGLE_instanced_arrays")
+    db = gl.getExtension("WEBGL_draw_buffers")
+    assert vao_ext is not old_vao_ext and inst is not old_inst and db is not old_db
+    # OES_vertex_array_object: no object, no binding, no deletion through the old one
+    assert old_vao_ext.createVertexArrayOES() is None
+    vao = vao_ext.createVertexArrayOES()
+    old_vao_ext.bindVertexArrayOES(vao)
+    assert gl.getParameter(vao_ext.VERTEX_ARRAY_BINDING_OES) is None
+    vao_ext.bindVertexArrayOES(vao)
+    assert not old_vao_ext.isVertexArrayOES(vao) and vao_ext.isVertexArrayOES(vao)
+    old_vao_ext.deleteVertexArrayOES(vao)
+    assert vao_ext.isVertexArrayOES(vao)
+    assert gl.getParameter(vao_ext.VERTEX_ARRAY_BINDING_OES) is vao
+    # ANGLE_instanced_arrays: neither divisors nor draws
+    _instanced_scene(gl, old_inst.vertexAttribDivisorANGLE)
+    assert gl.getVertexAttrib(1, inst.VERTEX_ATTRIB_ARRAY_DIVISOR_ANGLE) == 0
+    old_inst.drawArraysInstancedANGLE(gl.TRIANGLES, 0, 6, 4)
+    assert not pixels(gl).any()
+    _instanced_scene(gl, inst.vertexAttribDivisorANGLE)
+    inst.drawArraysInstancedANGLE(gl.TRIANGLES, 0, 6, 4)
+    assert np.array_equal(pixels(gl), _expected_instances())
+    # WEBGL_draw_buffers: the draw buffer stays BACK
+    old_db.drawBuffersWEBGL([gl.NONE])
+    assert gl.getParameter(db.DRAW_BUFFER0_WEBGL) == gl.BACK
+    db.drawBuffersWEBGL([gl.NONE])
+    assert gl.getParameter(db.DRAW_BUFFER0_WEBGL) == gl.NONE
+    assert err(gl) == GL.NO_ERROR

@@ -87,7 +87,7 @@ class BufferMixin:
 
     def isBuffer(self, buffer):
         buffer = args.obj(buffer, WebGLBuffer, "isBuffer")
-        return (buffer is not None and buffer._ctx is self and not buffer._deleted
+        return (buffer is not None and self._owns(buffer) and not buffer._deleted
                 and buffer._bound_once)
 
     def bindBuffer(self, target, buffer):

@@ -314,9 +314,20 @@ class _ContextBase(StateMixin, BufferMixin, VertexMixin, ProgramMixin, UniformMi
             self._errors.append(code)
         return None
 
+    # The context's epoch: 0 from creation, bumped by each restoreContext
+    # (extensions.py _restore).  Every WebGLObject and ExtensionObject records the epoch
+    # it was made in: one of an older epoch belongs to the lost context, not to this one.
+    _epoch = 0
+
+    def _owns(self, obj):
+        """Whether obj (a WebGLObject or ExtensionObject) is this context's: made by
+        it and since its last restore.  The one ownership test of every module."""
+        return obj._ctx is self and obj._epoch == self._epoch
+
     def _check_owned(self, obj):
-        """WebGL 1.0 §5.14: an object of another context is INVALID_OPERATION."""
-        if obj._ctx is not self:
+        """WebGL 1.0 §5.14: an object of another context (or of this one before a
+        restore) is INVALID_OPERATION."""
+        if not self._owns(obj):
             self._error(GL.INVALID_OPERATION)
             return False
         return True

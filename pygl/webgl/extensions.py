@@ -28,14 +28,13 @@ no version test.  GLSL: a WebGL 2 context accepts ``#extension
 GL_OES_standard_derivatives`` in ESSL 1.00 shaders, as Chrome does
 (pygl.glsl.WEBGL2_EXTENSIONS), so 1.00 shaders may use derivatives there.
 """
-import gc
 from dataclasses import dataclass, field
 
 from .. import constants as GL
 from .._core import lib
 from . import args
 from . import texture_formats as F
-from .objects import WebGLObject, WebGLVertexArrayObject
+from .objects import WebGLVertexArrayObject
 from .vertex import Vertex2Mixin, VertexArrayState
 
 TEXTURE_MAX_ANISOTROPY_EXT = 0x84FE
@@ -58,12 +57,21 @@ _DRAW_BUFFERS = {"MAX_DRAW_BUFFERS_WEBGL": MAX_DRAW_BUFFERS_WEBGL,
 
 class ExtensionObject:
     """What getExtension returns: the extension's constants are class attributes; an
-    extension with functions reaches its context through _ctx.  On a lost context the
-    functions do nothing and return null/false, as the context's own do."""
-    __slots__ = ("_ctx",)
+    extension with functions reaches its context through _ctx, in the context's epoch
+    it was made in (context.py _owns).  On a lost context the functions do nothing and
+    return null/false, as the context's own do; so do an object's from before a
+    restoreContext, which belongs to the lost context (WEBGL_lose_context's excepted)."""
+    __slots__ = ("_ctx", "_epoch")
 
     def __init__(self, ctx):
         self._ctx = ctx
+        self._epoch = ctx._epoch
+
+    def _live_ctx(self):
+        """The context the functions act on, or None where they do nothing: it is
+        lost, or it has been restored since this object was made."""
+        ctx = self._ctx
+        return ctx if ctx._owns(self) and not ctx.isContextLost() else None
 
     def __repr__(self):
         return f"<{type(self).__name__}>"
@@ -80,20 +88,22 @@ class _VertexArrayObjectFunctions(ExtensionObject):
     __slots__ = ()
 
     def createVertexArrayOES(self):
-        ctx = self._ctx
-        return None if ctx.isContextLost() else WebGLVertexArrayObjectOES(ctx, VertexArrayState())
+        ctx = self._live_ctx()
+        return None if ctx is None else WebGLVertexArrayObjectOES(ctx, VertexArrayState())
 
     def isVertexArrayOES(self, arrayObject):
-        ctx = self._ctx
-        return not ctx.isContextLost() and Vertex2Mixin.isVertexArray(ctx, arrayObject)
+        ctx = self._live_ctx()
+        return ctx is not None and Vertex2Mixin.isVertexArray(ctx, arrayObject)
 
     def bindVertexArrayOES(self, arrayObject):
-        if not self._ctx.isContextLost():
-            Vertex2Mixin.bindVertexArray(self._ctx, arrayObject)
+        ctx = self._live_ctx()
+        if ctx is not None:
+            Vertex2Mixin.bindVertexArray(ctx, arrayObject)
 
     def deleteVertexArrayOES(self, arrayObject):
-        if not self._ctx.isContextLost():
-            Vertex2Mixin.deleteVertexArray(self._ctx, arrayObject)
+        ctx = self._live_ctx()
+        if ctx is not None:
+            Vertex2Mixin.deleteVertexArray(ctx, arrayObject)
 
 
 class _InstancedArraysFunctions(ExtensionObject):
@@ -104,16 +114,19 @@ class _InstancedArraysFunctions(ExtensionObject):
     __slots__ = ()
 
     def drawArraysInstancedANGLE(self, mode, first, count, primcount):
-        if not self._ctx.isContextLost():
-            self._ctx._draw_arrays(mode, first, count, primcount, angle=True)
+        ctx = self._live_ctx()
+        if ctx is not None:
+            ctx._draw_arrays(mode, first, count, primcount, angle=True)
 
     def drawElementsInstancedANGLE(self, mode, count, type, offset, primcount):
-        if not self._ctx.isContextLost():
-            self._ctx._draw_elements(mode, count, type, offset, primcount, angle=True)
+        ctx = self._live_ctx()
+        if ctx is not None:
+            ctx._draw_elements(mode, count, type, offset, primcount, angle=True)
 
     def vertexAttribDivisorANGLE(self, index, divisor):
-        if not self._ctx.isContextLost():
-            Vertex2Mixin.vertexAttribDivisor(self._ctx, index, divisor)
+        ctx = self._live_ctx()
+        if ctx is not None:
+            Vertex2Mixin.vertexAttribDivisor(ctx, index, divisor)
 
 
 class _DrawBuffersFunctions(ExtensionObject):
@@ -122,8 +135,9 @@ class _DrawBuffersFunctions(ExtensionObject):
     __slots__ = ()
 
     def drawBuffersWEBGL(self, buffers):
-        if not self._ctx.isContextLost():
-            self._ctx._draw_buffers_webgl(buffers)
+        ctx = self._live_ctx()
+        if ctx is not None:
+            ctx._draw_buffers_webgl(buffers)
 
 
 class _LoseContextFunctions(ExtensionObject):
@@ -135,9 +149,10 @@ class _LoseContextFunctions(ExtensionObject):
     webglcontextrestored handler -- recreating its resources -- runs after the call).
 
     Objects made before the restore (buffers, textures, programs, ..., the other
-    extension objects) stay with the lost context: they move to an inert copy of it, so
-    the restored context refuses them as another context's (INVALID_OPERATION; is*
-    false), and extensions must be enabled again.  This object alone survives, still
+    extension objects) stay with the lost context: the restore starts a new epoch of
+    the context (context.py _owns), so the restored context refuses them as another
+    context's (INVALID_OPERATION; is* false), the old extension objects' functions do
+    nothing, and extensions must be enabled again.  This object alone survives, still
     enabled (as in browsers, where WEBGL_lose_context outlives the loss).
     DEVIATION: pygl has no webglcontextlost event whose default a page must prevent
     before a restore is allowed: every lost context may be restored.  And a second
@@ -157,21 +172,15 @@ class _LoseContextFunctions(ExtensionObject):
 
 
 def _restore(ctx, keep):
-    """Gives the lost ctx the state of a new context; every object that referred to
-    it (keep excepted) now refers to an inert, lost copy of its old state.  The objects
-    are found through the garbage collector: nothing else lists them all, and this runs
-    only on a restore."""
-    lost_cls = type(ctx)
-    previous = object.__new__(lost_cls)
-    previous.__dict__.update(ctx.__dict__)
-    previous._lost_error_pending = False
-    for obj in gc.get_referrers(ctx):
-        if isinstance(obj, (WebGLObject, ExtensionObject)) and obj is not keep and \
-                obj._ctx is ctx:
-            obj._ctx = previous
+    """Gives the lost ctx the state of a new context in a new epoch: every object made
+    before (keep excepted, which moves to the new epoch) is the lost context's now.
+    The epoch is bumped before __init__ so the objects __init__ makes are of the new
+    one; __init__ leaves it alone (a new context has the class's 0)."""
     # context.py's lost class is a subclass of the live one made for the loss
-    ctx.__class__ = lost_cls.__mro__[1]
+    ctx.__class__ = type(ctx).__mro__[1]
+    ctx._epoch += 1
     ctx.__init__(ctx._canvas, ctx._attrs)
+    keep._epoch = ctx._epoch
     name = type(keep).__name__
     ctx._extension_objects[name] = keep
     ctx._extensions_on = ctx._extensions_on | {name}

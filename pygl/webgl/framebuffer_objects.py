@@ -330,7 +330,7 @@ class FramebufferObjectMixin:
 
     def isFramebuffer(self, framebuffer):
         fb = args.obj(framebuffer, WebGLFramebuffer, "isFramebuffer")
-        return fb is not None and fb._ctx is self and not fb._deleted and fb._bound_once
+        return fb is not None and self._owns(fb) and not fb._deleted and fb._bound_once
 
     def bindFramebuffer(self, target, framebuffer):
         target = args.uint32(target)
@@ -361,7 +361,7 @@ class FramebufferObjectMixin:
         """ES 3.0 §4.4.2.3: a texture deleted while attached to a bound framebuffer is
         first detached from it (then textures.py deletes it)."""
         tex = args.obj(texture, WebGLTexture, "deleteTexture")
-        if tex is not None and tex._ctx is self and not tex._deleted:
+        if tex is not None and self._owns(tex) and not tex._deleted:
             self._detach_from_bound_framebuffers(tex)
         super().deleteTexture(texture)
 

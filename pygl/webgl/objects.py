@@ -5,7 +5,8 @@ Lifetime (WebGL 1.0 §5.14, ES 3.0 §D.1): delete* marks an object deleted at on
 (is* turns False, binding it again is INVALID_OPERATION); an object still referenced by a
 container it is attached to (a buffer in a VAO that is not bound, a shader attached to a
 program, a program in use) keeps its contents until the last reference goes.  Every
-object remembers its context: using it with another context is INVALID_OPERATION.
+object remembers its context and the context's epoch (context.py _owns): using it with
+another context, or after a restoreContext, is INVALID_OPERATION.
 Textures (textures.py), framebuffers (framebuffer_objects.py) and renderbuffers
 (renderbuffers.py) derive from WebGLObject too; they live with their calls.
 """
@@ -13,10 +14,11 @@ import numpy as np
 
 
 class WebGLObject:
-    __slots__ = ("_ctx", "_deleted", "__weakref__")
+    __slots__ = ("_ctx", "_epoch", "_deleted", "__weakref__")
 
     def __init__(self, ctx):
         self._ctx = ctx
+        self._epoch = ctx._epoch
         self._deleted = False
 
     def __repr__(self):

@@ -106,7 +106,7 @@ class ProgramMixin:
 
     def isShader(self, shader):
         shader = args.obj(shader, WebGLShader, "isShader")
-        return shader is not None and shader._ctx is self and not shader._gone
+        return shader is not None and self._owns(shader) and not shader._gone
 
     def deleteShader(self, shader):
         shader = args.obj(shader, WebGLShader, "deleteShader")
@@ -176,7 +176,7 @@ class ProgramMixin:
 
     def isProgram(self, program):
         program = args.obj(program, WebGLProgram, "isProgram")
-        return program is not None and program._ctx is self and not program._gone
+        return program is not None and self._owns(program) and not program._gone
 
     def deleteProgram(self, program):
         program = args.obj(program, WebGLProgram, "deleteProgram")

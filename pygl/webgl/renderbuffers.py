@@ -193,7 +193,7 @@ class RenderbufferMixin:
 
     def isRenderbuffer(self, renderbuffer):
         rb = args.obj(renderbuffer, WebGLRenderbuffer, "isRenderbuffer")
-        return rb is not None and rb._ctx is self and not rb._deleted and rb._bound_once
+        return rb is not None and self._owns(rb) and not rb._deleted and rb._bound_once
 
     def bindRenderbuffer(self, target, renderbuffer):
         target = args.uint32(target)

@@ -244,7 +244,7 @@ class TextureMixin:
 
     def isTexture(self, texture):
         texture = args.obj(texture, WebGLTexture, "isTexture")
-        return (texture is not None and texture._ctx is self and not texture._deleted
+        return (texture is not None and self._owns(texture) and not texture._deleted
                 and texture._target is not None)
 
     def deleteTexture(self, texture):
@@ -1125,7 +1125,7 @@ class Texture2Mixin:
 
     def isSampler(self, sampler):
         sampler = args.obj(sampler, WebGLSampler, "isSampler")
-        return sampler is not None and sampler._ctx is self and not sampler._deleted
+        return sampler is not None and self._owns(sampler) and not sampler._deleted
 
     def deleteSampler(self, sampler):
         sampler = args.obj(sampler, WebGLSampler, "deleteSampler")

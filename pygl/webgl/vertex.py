@@ -256,7 +256,7 @@ class Vertex2Mixin:
 
     def isVertexArray(self, vertexArray):
         v = args.obj(vertexArray, WebGLVertexArrayObject, "isVertexArray")
-        return v is not None and v._ctx is self and not v._deleted and v._bound_once
+        return v is not None and self._owns(v) and not v._deleted and v._bound_once
 
     def bindVertexArray(self, array):
         v = args.obj(array, WebGLVertexArrayObject, "bindVertexArray")
