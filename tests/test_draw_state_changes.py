@@ -789,3 +789,179 @@ def test_depth_texture_upload_between_draws_is_depth_tested():
                      Uint16Array([0xFFFF] * 16))
     gl.drawArrays(gl.TRIANGLES, 0, 6)               # 0.5 < 1 passes
     assert gl.getError() == gl.NO_ERROR and all_pixels(gl, RED8)
+
+
+# ------------------------------------------------------------- state groups --
+# Each group of state.py's fixed-function state (VIEW, BLEND_STATE, DEPTH_STENCIL,
+# RASTER, OUTPUT) is rechecked and refilled on its own: each test changes one group
+# only between two draws (uniforms and clears aside).
+WEBGL1_FS = ("precision highp float; uniform vec4 color;"
+             " void main() { gl_FragColor = color; }")
+
+
+def webgl1_setup(**attrs):
+    gl = context(4, 4, "webgl", **attrs)
+    prog = program(gl, VS_POS.replace("#version 300 es\nin", "attribute"), WEBGL1_FS)
+    attrib(gl, prog, "pos", QUAD, 2)
+    set_color(gl, prog, RED)
+    return gl, prog
+
+
+def read_float(gl):
+    out = np.zeros(4 * 4 * 4, np.float32)
+    gl.readPixels(0, 0, 4, 4, gl.RGBA, gl.FLOAT, out)
+    return out.reshape(-1, 4)
+
+
+def test_depth_range_alone_is_drawn():
+    gl, prog, _ = setup(depth=True)
+    gl.enable(gl.DEPTH_TEST)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)              # z = 0 -> depth 0.5 written
+    set_color(gl, prog, GREEN)
+    gl.depthRange(0.0, 0.5)                         # depth 0.25 < 0.5: passes
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, GREEN8)
+
+
+def test_viewport_changed_while_draws_failed_is_drawn():
+    gl, _ = webgl1_setup(stencil=True)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    gl.stencilFuncSeparate(gl.BACK, gl.ALWAYS, 1, 0xFF)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == GL.INVALID_OPERATION
+    gl.viewport(0, 0, 2, 4)                         # while the setup cannot draw
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == GL.INVALID_OPERATION
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.stencilFuncSeparate(gl.FRONT, gl.ALWAYS, 1, 0xFF)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    px = pixels(gl)
+    assert gl.getError() == gl.NO_ERROR
+    assert (px[:, :2] == RED8).all() and (px[:, 2:] == 0).all()
+
+
+def test_scissor_change_reaches_each_framebuffer():
+    gl, prog, _ = setup()
+    gl.enable(gl.SCISSOR_TEST)
+    fb = fbo_with(gl, target_texture(gl))
+    gl.drawArrays(gl.TRIANGLES, 0, 6)               # a setup for the FBO
+    gl.bindFramebuffer(gl.FRAMEBUFFER, None)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)               # and one for the default
+    gl.scissor(0, 0, 4, 1)
+    set_color(gl, prog, GREEN)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)               # the default's first
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fb)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR
+    for target in (fb, None):
+        gl.bindFramebuffer(gl.FRAMEBUFFER, target)
+        px = pixels(gl)
+        assert (px[:1] == GREEN8).all() and (px[1:] == RED8).all()
+
+
+@pytest.mark.parametrize("internal, fmt, clear, second", [
+    # ES 3.0 §4.1.7: clamped to [0, 1] for a fixed-point buffer: 102 * 1
+    (GL.RGBA8, GL.UNSIGNED_BYTE, 0.4, [102] * 4),
+    # and left as it is for a float one: 0.25 * 2
+    (GL.RGBA16F, GL.FLOAT, 0.25, [0.5] * 4)])
+def test_blend_color_alone_is_clamped_for_fixed_point_targets(internal, fmt, clear,
+                                                               second):
+    gl, _, _ = setup()
+    assert gl.getExtension("EXT_color_buffer_float") is not None
+    tex = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, tex)
+    gl.texImage2D(gl.TEXTURE_2D, 0, internal, 4, 4, 0, gl.RGBA, fmt, None)
+    fbo_with(gl, tex)
+    gl.clearColor(clear, clear, clear, clear)
+    gl.clear(gl.COLOR_BUFFER_BIT)
+    gl.enable(gl.BLEND)
+    gl.blendFunc(gl.ZERO, gl.CONSTANT_COLOR)        # dst * constant
+    gl.blendColor(1.0, 1.0, 1.0, 1.0)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)               # dst unchanged
+    gl.blendColor(2.0, 2.0, 2.0, 2.0)               # WebGL 2 stores it unclamped
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR
+    if fmt == GL.FLOAT:
+        assert (read_float(gl) == second).all()
+    else:
+        assert all_pixels(gl, second)
+
+
+def test_enabling_blend_alone_on_a_32bit_float_target_fails():
+    gl, _, _ = setup()
+    assert gl.getExtension("EXT_color_buffer_float") is not None
+    tex = gl.createTexture()
+    gl.bindTexture(gl.TEXTURE_2D, tex)
+    gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA32F, 4, 4, 0, gl.RGBA, gl.FLOAT, None)
+    fbo_with(gl, tex)
+    assert draw_twice(gl, lambda gl: gl.enable(gl.BLEND)) == GL.INVALID_OPERATION
+    gl.disable(gl.BLEND)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and (read_float(gl) == RED).all()
+
+
+def test_webgl1_stencil_write_masks_agree_within_the_stencil_bits():
+    gl, prog = webgl1_setup(stencil=True)
+    # WebGL 1.0 §6.10: 0xFF00 & 0xFF (8 stencil bits) differs from the front's 0xFF
+    assert draw_twice(gl, lambda gl: gl.stencilMaskSeparate(gl.BACK, 0xFF00)) \
+        == GL.INVALID_OPERATION
+    gl.stencilMaskSeparate(gl.BACK, 0x1FF)          # 0xFF within the bits: agrees
+    set_color(gl, prog, GREEN)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, GREEN8)
+
+
+def test_webgl1_stencil_refs_agree_once_clamped():
+    gl, prog = webgl1_setup(stencil=True)
+    gl.enable(gl.STENCIL_TEST)
+    gl.stencilFunc(gl.ALWAYS, 255, 0xFF)
+    gl.stencilOp(gl.KEEP, gl.KEEP, gl.REPLACE)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)               # stencil = 255 everywhere
+    # back ref 1000 clamps to 255 (the front's): consistent; front EQUAL 255 passes
+    gl.stencilFuncSeparate(gl.BACK, gl.EQUAL, 1000, 0xFF)
+    gl.stencilFuncSeparate(gl.FRONT, gl.EQUAL, 255, 0xFF)
+    set_color(gl, prog, GREEN)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, GREEN8)
+    gl.stencilFuncSeparate(gl.BACK, gl.EQUAL, 254, 0xFF)
+    set_color(gl, prog, BLUE)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == GL.INVALID_OPERATION and all_pixels(gl, GREEN8)
+
+
+def test_polygon_offset_alone_is_drawn():
+    gl, prog, _ = setup(depth=True)
+    gl.enable(gl.DEPTH_TEST)
+    gl.polygonOffset(0.0, -1000.0)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)              # depth 0.5 written
+    set_color(gl, prog, GREEN)
+    gl.enable(gl.POLYGON_OFFSET_FILL)              # nearer: LESS passes
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, GREEN8)
+    set_color(gl, prog, BLUE)
+    gl.polygonOffset(0.0, 1000.0)                  # farther than 0.5: fails
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, GREEN8)
+
+
+def test_output_rule_follows_the_color_mask_and_rasterizer_discard():
+    gl, _, _ = setup()
+    fbo_with(gl, target_texture(gl))
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT1, gl.TEXTURE_2D,
+                            target_texture(gl), 0)
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0, gl.COLOR_ATTACHMENT1])
+    gl.drawArrays(gl.TRIANGLES, 0, 6)              # draw buffer 1 has no output
+    assert gl.getError() == GL.INVALID_OPERATION
+    gl.colorMask(False, False, False, False)       # OUTPUT alone: allowed
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, [0, 0, 0, 0])
+    gl.colorMask(True, True, True, True)
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == GL.INVALID_OPERATION
+    gl.enable(gl.RASTERIZER_DISCARD)               # RASTER alone: allowed
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, [0, 0, 0, 0])
+    gl.disable(gl.RASTERIZER_DISCARD)
+    gl.drawBuffers([gl.COLOR_ATTACHMENT0])
+    gl.drawArrays(gl.TRIANGLES, 0, 6)
+    assert gl.getError() == gl.NO_ERROR and all_pixels(gl, RED8)

@@ -12,9 +12,11 @@ Most of that is the same from one draw to the next, so it is done once per DrawS
 (see _draw_setup): the checks that depend on the framebuffer, the VAO, the current
 attribute values and the fixed-function state, and a filled pgl_draw (the C side keeps
 nothing between calls and writes only the stats), reused while version counters and
-object identities say none of those changed.  Whatever the key does not cover --
-sampler units, textures, uniform blocks, the element buffer and its contents, the
-index and attribute ranges of this draw's count -- is checked on every draw.
+object identities say none of those changed.  A change of fixed-function state redoes
+only the checks and refills only the pgl_draw fields of its group (state.py's groups).
+Whatever the key does not cover -- sampler units, textures, uniform blocks, the element
+buffer and its contents, the index and attribute ranges of this draw's count -- is
+checked on every draw.
 
 A shader loop that runs past the loop budget ends the draw with PGL_ERR_LOOP_BUDGET;
 the context is then lost (isContextLost() is True, getError() reports
@@ -31,6 +33,8 @@ from . import args
 from .buffers import bound_range
 from .depth_attachments import sync_depth_texels
 from .renderbuffers import component_class
+from .state import BLEND_COLOR, BLEND_STATE, DEPTH_STENCIL, NGROUPS, OUTPUT, RASTER, VIEW, \
+    plain_ints
 
 MODES = frozenset((GL.POINTS, GL.LINES, GL.LINE_LOOP, GL.LINE_STRIP, GL.TRIANGLES,
                    GL.TRIANGLE_STRIP, GL.TRIANGLE_FAN))
@@ -109,31 +113,30 @@ def _draw_cache(ex):
     return c
 
 
-def _plain(*values):
-    """Every value is an int in [0, 2^31): what args.uint32, int32 and int64 return
-    unchanged, so the common call needs no conversion."""
-    for v in values:
-        if type(v) is not int or not 0 <= v <= 0x7FFFFFFF:
-            return False
-    return True
-
-
 class DrawSetup:
     """What a draw needs that its key (DrawMixin._draw_setup) decides: the outcome of
     the checks that depend on it, the attribute ranges, and -- filled by the first
     draw that runs with it -- a pgl_draw holding the program, attribute, surface and
     fixed-function fields, which later draws reuse (the C side writes only its stats:
     pgl_api.h) with the per-draw fields set."""
-    __slots__ = ("key", "ex", "fb", "cache", "formats", "has_depth", "has_stencil",
-                 "state_version", "fixed_error", "error", "late_error", "zero_divisor",
-                 "buffers", "ranges", "d", "keep", "depth_written", "stencil_written")
+    __slots__ = ("key", "ex", "fb", "cache", "formats", "fixed_point", "has_depth",
+                 "has_stencil", "state_version", "checked", "filled", "stencil_ok",
+                 "outputs_ok", "blend_ok", "fixed_error", "error", "late_error",
+                 "zero_divisor", "buffers", "ranges", "d", "keep", "depth_written",
+                 "stencil_written")
 
     def __init__(self, key, ex, fb, cache):
         self.key, self.ex, self.fb, self.cache = key, ex, fb, cache
         # the framebuffer's: each draw buffer's Format (or None), depth, stencil
         self.formats = [None] * lib.PGL_MAX_DRAW_BUFFERS
+        self.fixed_point = True      # no draw buffer has a float format
         self.has_depth = self.has_stencil = False
-        self.state_version = None    # GLState.version the checks and d's state are of
+        self.state_version = None    # GLState.version the checks are of
+        # GLState.groups the checks (checked) and d's state fields (filled) are of;
+        # -1: never done
+        self.checked, self.filled = [-1] * NGROUPS, [-1] * NGROUPS
+        # the outcomes of the checks of the state (see DrawMixin._check_setup)
+        self.stencil_ok = self.outputs_ok = self.blend_ok = True
         self.fixed_error = self.error = self.late_error = 0
         self.zero_divisor = False
         self.buffers = []        # (buffer, its data array) the enabled arrays read
@@ -220,9 +223,9 @@ class DrawMixin:
         made for the draw), the VAO's and the current attribute values' version
         counters, the enabled extensions, and the data array of each buffer the
         consumed arrays read (bufferData replaces it).  When only the fixed-function
-        state changed (GLState.version), the setup's checks and state fields are
-        redone (_restate).  Textures, samplers, uniform blocks and the element buffer
-        are what every draw reads afresh."""
+        state changed (GLState.version), the setup's checks and state fields of the
+        groups that changed are redone (_restate).  Textures, samplers, uniform
+        blocks and the element buffer are what every draw reads afresh."""
         layout = fb.layout_key()
         if layout is None:
             return self._new_setup(ex, fb, None)
@@ -244,6 +247,7 @@ class DrawMixin:
         s.fixed_error = self._fixed_error(s.cache, fb)
         if s.fixed_error != GL.INVALID_FRAMEBUFFER_OPERATION:
             s.formats = [fb.draw_format(i) for i in range(lib.PGL_MAX_DRAW_BUFFERS)]
+            s.fixed_point = all(f.kind != "float" for f in s.formats if f is not None)
             s.has_depth, s.has_stencil = fb.depth_bits() > 0, fb.stencil_bits() > 0
         self._check_setup(s)
         attribs = self._vao.attribs
@@ -271,17 +275,32 @@ class DrawMixin:
     def _check_setup(self, s):
         """Sets s.error (the checks before the texture and uniform-block ones: the
         framebuffer's completeness first, then the INVALID_OPERATION ones) and
-        s.late_error (those after them) for the current state."""
-        s.state_version = self._state.version
-        s.error = s.fixed_error or \
-            (0 if self._stencil_faces_consistent() else GL.INVALID_OPERATION)
-        s.late_error = 0 if s.error or (self._outputs_match(s.cache, s.formats, s.fb) and
-                                        self._float_blend_ok(s.formats)) \
+        s.late_error (those after them) for the current state, redoing the checks of
+        the state groups changed since s.checked: the stencil faces (DEPTH_STENCIL),
+        the outputs (OUTPUT: color mask, RASTER: rasterizer discard) and float
+        blending (BLEND_STATE).  A setup whose key fails a check fails it for good."""
+        st = self._state
+        now, was = st.groups, s.checked
+        s.state_version = st.version
+        s.checked = now[:]
+        if s.fixed_error:
+            s.error = s.fixed_error
+            return
+        if was[DEPTH_STENCIL] != now[DEPTH_STENCIL]:
+            s.stencil_ok = self._stencil_faces_consistent()
+        if was[OUTPUT] != now[OUTPUT] or was[RASTER] != now[RASTER]:
+            s.outputs_ok = self._outputs_match(s.cache, s.formats, s.fb)
+        if was[BLEND_STATE] != now[BLEND_STATE]:
+            s.blend_ok = self._float_blend_ok(s.formats)
+        s.error = 0 if s.stencil_ok else GL.INVALID_OPERATION
+        s.late_error = 0 if s.error or (s.outputs_ok and s.blend_ok) \
             else GL.INVALID_OPERATION
 
     def _restate(self, s):
         """Brings DrawSetup s, whose key holds, up to a changed fixed-function state:
-        its checks again, and the state fields of its pgl_draw."""
+        the checks of the groups that changed, and -- when it can draw -- their
+        fields of its pgl_draw (those of the groups changed while it could not are
+        refilled when it can again: s.filled)."""
         self._check_setup(s)
         if s.d is not None and not s.error and not s.late_error:
             self._fill_state(s.d, s)
@@ -387,7 +406,7 @@ class DrawMixin:
         return True
 
     def _draw_arrays(self, mode, first, count, instances, angle=False):
-        if not _plain(mode, first, count, instances):
+        if not plain_ints((mode, first, count, instances)):
             mode, first = args.uint32(mode), args.int32(first)
             count, instances = args.int32(count), args.int32(instances)
         if mode not in MODES:
@@ -407,7 +426,7 @@ class DrawMixin:
         self._run_draw(setup, mode, first, count, instances, 0, None)
 
     def _draw_elements(self, mode, count, type, offset, instances, angle=False):
-        if not _plain(mode, count, type, offset, instances):
+        if not plain_ints((mode, count, type, offset, instances)):
             mode, count, type = args.uint32(mode), args.int32(count), args.uint32(type)
             offset, instances = args.int64(offset), args.int32(instances)
         if mode not in MODES:
@@ -531,51 +550,86 @@ class DrawMixin:
                 surface.fill(field)
 
     def _fill_state(self, d, setup):
-        """The fixed-function fields of d, for the framebuffer of DrawSetup setup;
-        sets the setup's depth_written and stencil_written."""
+        """The fixed-function fields of d, for the framebuffer of DrawSetup setup: those
+        of each state group changed since setup.filled (every group on the first
+        fill)."""
         st = self._state
-        caps = st.caps
-        fb = setup.fb
-        d.viewport = st.viewport
-        d.depth_range = st.depth_range
-        d.cull_enable, d.cull_face, d.front_face = caps[GL.CULL_FACE], st.cull_face, \
-            st.front_face
-        d.polygon_offset_enable = caps[GL.POLYGON_OFFSET_FILL]
-        d.polygon_offset_factor, d.polygon_offset_units = st.polygon_offset
-        d.line_width = st.line_width
-        d.scissor_enable, d.scissor = caps[GL.SCISSOR_TEST], st.scissor
-        # ES 3.0 §4.1.5/§4.1.6: without a depth (stencil) buffer the test always passes
-        # and nothing is written, i.e. the stage does not exist.
-        depth_test = caps[GL.DEPTH_TEST] and setup.has_depth
-        depth_mask = st.depth_mask and setup.has_depth
-        stencil_test = caps[GL.STENCIL_TEST] and setup.has_stencil
-        d.depth_test, d.depth_func, d.depth_mask = depth_test, st.depth_func, depth_mask
-        d.stencil_test = stencil_test
-        setup.depth_written = bool(depth_test and depth_mask)
-        setup.stencil_written = bool(stencil_test)
-        for i, f in enumerate(st.stencil):
-            s = d.stencil_face[i]
-            s.func, s.ref = f.func, min(max(f.ref, 0), 255)   # ES 3.0 §4.1.5: clamped
-            s.value_mask, s.write_mask = f.value_mask, f.write_mask
-            s.sfail, s.dpfail, s.dppass = f.sfail, f.dpfail, f.dppass
-        d.blend_enable = caps[GL.BLEND]
-        d.blend_eq_rgb, d.blend_eq_alpha = st.blend_eq
-        (d.blend_src_rgb, d.blend_dst_rgb,
-         d.blend_src_alpha, d.blend_dst_alpha) = st.blend_func
-        # ES 3.0 §4.1.7: the constant color is clamped for a fixed-point buffer.
-        # DEVIATION: one constant serves every draw buffer, so with a float buffer
-        # among them it is left unclamped for all.
-        fixed = all(f.kind != "float" for f in setup.formats if f is not None)
-        d.blend_color = [args.clamp01(v) if fixed else v for v in st.blend_color]
-        mask = [int(m) for m in st.color_mask]
-        if fb.is_default and not fb.has_alpha:
-            mask[3] = 0              # keeps the alpha of an alpha:false buffer at 1
-        d.color_mask = mask
-        d.sample_coverage_enable = caps[GL.SAMPLE_COVERAGE]
-        d.sample_coverage_value, d.sample_coverage_invert = st.sample_coverage
-        d.alpha_to_coverage = caps[GL.SAMPLE_ALPHA_TO_COVERAGE]
-        d.dither = caps[GL.DITHER]
-        d.rasterizer_discard = caps.get(GL.RASTERIZER_DISCARD, False)
+        now, filled = st.groups, setup.filled
+        for group, fill in enumerate(_STATE_FILLS):
+            if filled[group] != now[group]:
+                fill(st, d, setup)
+                filled[group] = now[group]
+
+
+def _fill_view(st, d, setup):
+    d.viewport = st.viewport
+    d.depth_range = st.depth_range
+    d.scissor_enable, d.scissor = st.caps[GL.SCISSOR_TEST], st.scissor
+
+
+def _fill_blend(st, d, setup):
+    d.blend_enable = st.caps[GL.BLEND]
+    d.blend_eq_rgb, d.blend_eq_alpha = st.blend_eq
+    (d.blend_src_rgb, d.blend_dst_rgb,
+     d.blend_src_alpha, d.blend_dst_alpha) = st.blend_func
+
+
+def _fill_blend_color(st, d, setup):
+    # ES 3.0 §4.1.7: the constant color is clamped for a fixed-point buffer.
+    # DEVIATION: one constant serves every draw buffer, so with a float buffer
+    # among them it is left unclamped for all.
+    if setup.fixed_point:
+        d.blend_color = [args.clamp01(v) for v in st.blend_color]
+    else:
+        d.blend_color = st.blend_color
+
+
+def _fill_depth_stencil(st, d, setup):
+    """Sets the setup's depth_written and stencil_written too."""
+    caps = st.caps
+    # ES 3.0 §4.1.5/§4.1.6: without a depth (stencil) buffer the test always passes
+    # and nothing is written, i.e. the stage does not exist.
+    depth_test = caps[GL.DEPTH_TEST] and setup.has_depth
+    depth_mask = st.depth_mask and setup.has_depth
+    stencil_test = caps[GL.STENCIL_TEST] and setup.has_stencil
+    d.depth_test, d.depth_func, d.depth_mask = depth_test, st.depth_func, depth_mask
+    d.stencil_test = stencil_test
+    setup.depth_written = bool(depth_test and depth_mask)
+    setup.stencil_written = bool(stencil_test)
+    for i, f in enumerate(st.stencil):
+        s = d.stencil_face[i]
+        s.func, s.ref = f.func, min(max(f.ref, 0), 255)   # ES 3.0 §4.1.5: clamped
+        s.value_mask, s.write_mask = f.value_mask, f.write_mask
+        s.sfail, s.dpfail, s.dppass = f.sfail, f.dpfail, f.dppass
+
+
+def _fill_raster(st, d, setup):
+    caps = st.caps
+    d.cull_enable, d.cull_face, d.front_face = caps[GL.CULL_FACE], st.cull_face, \
+        st.front_face
+    d.polygon_offset_enable = caps[GL.POLYGON_OFFSET_FILL]
+    d.polygon_offset_factor, d.polygon_offset_units = st.polygon_offset
+    d.line_width = st.line_width
+    d.rasterizer_discard = caps.get(GL.RASTERIZER_DISCARD, False)
+
+
+def _fill_output(st, d, setup):
+    caps = st.caps
+    mask = [int(m) for m in st.color_mask]
+    if setup.fb.is_default and not setup.fb.has_alpha:
+        mask[3] = 0              # keeps the alpha of an alpha:false buffer at 1
+    d.color_mask = mask
+    d.sample_coverage_enable = caps[GL.SAMPLE_COVERAGE]
+    d.sample_coverage_value, d.sample_coverage_invert = st.sample_coverage
+    d.alpha_to_coverage = caps[GL.SAMPLE_ALPHA_TO_COVERAGE]
+    d.dither = caps[GL.DITHER]
+
+
+# what fills the pgl_draw fields of each state group, in group order
+_STATE_FILLS = tuple({VIEW: _fill_view, BLEND_STATE: _fill_blend,
+                      BLEND_COLOR: _fill_blend_color, DEPTH_STENCIL: _fill_depth_stencil,
+                      RASTER: _fill_raster, OUTPUT: _fill_output}[g]
+                     for g in range(NGROUPS))
 
 
 def _without_restart(indices, dtype):

@@ -34,11 +34,37 @@ CAPS_1 = (GL.BLEND, GL.CULL_FACE, GL.DEPTH_TEST, GL.DITHER, GL.POLYGON_OFFSET_FI
 # PRIMITIVE_RESTART_FIXED_INDEX is always on in WebGL 2 and not a capability (§5.18).
 CAPS_2 = CAPS_1 + (GL.RASTERIZER_DISCARD,)
 
+# The groups of the state a draw reads, each with its own change counter
+# (GLState.groups): draw.py redoes only the checks, and refills only the pgl_draw
+# fields, of the groups that changed since a DrawSetup last saw them.
+VIEW, BLEND_STATE, BLEND_COLOR, DEPTH_STENCIL, RASTER, OUTPUT = range(6)
+NGROUPS = 6
+# capability -> its group
+CAP_GROUPS = {GL.BLEND: BLEND_STATE, GL.CULL_FACE: RASTER, GL.DEPTH_TEST: DEPTH_STENCIL,
+              GL.DITHER: OUTPUT, GL.POLYGON_OFFSET_FILL: RASTER,
+              GL.SAMPLE_ALPHA_TO_COVERAGE: OUTPUT, GL.SAMPLE_COVERAGE: OUTPUT,
+              GL.SCISSOR_TEST: VIEW, GL.STENCIL_TEST: DEPTH_STENCIL,
+              GL.RASTERIZER_DISCARD: RASTER}
+
 _PACK_1 = (GL.PACK_ALIGNMENT, GL.UNPACK_ALIGNMENT, GL.UNPACK_FLIP_Y_WEBGL,
            GL.UNPACK_PREMULTIPLY_ALPHA_WEBGL, GL.UNPACK_COLORSPACE_CONVERSION_WEBGL)
 _PACK_2_COUNTS = (GL.PACK_ROW_LENGTH, GL.PACK_SKIP_PIXELS, GL.PACK_SKIP_ROWS,
                   GL.UNPACK_ROW_LENGTH, GL.UNPACK_IMAGE_HEIGHT, GL.UNPACK_SKIP_PIXELS,
                   GL.UNPACK_SKIP_ROWS, GL.UNPACK_SKIP_IMAGES)
+
+
+def plain_ints(values):
+    """Every value is an int in [0, 2^31): what args.uint32, int32 and int64 return
+    unchanged, so the common call needs no conversion."""
+    for v in values:
+        if type(v) is not int or not 0 <= v <= 0x7FFFFFFF:
+            return False
+    return True
+
+
+def _int32s(values):
+    """args.int32 of each value (GLint, GLsizei)."""
+    return values if plain_ints(values) else [args.int32(v) for v in values]
 
 
 class StencilFace:
@@ -86,10 +112,19 @@ class GLState:
         if webgl2:
             self.pixel_store.update({p: 0 for p in _PACK_2_COUNTS})
         self.active_texture = GL.TEXTURE0
-        # Bumped by every setter of state a draw reads (caps, viewport, scissor, depth,
-        # stencil, blending, masks, rasterization): draw.py's DrawSetup is reused while
-        # it is unchanged.  Only this file's setters write those fields.
+        # Bumped (through changed) by every setter of state a draw reads: groups per
+        # group (VIEW: viewport, scissor, depth range; BLEND_STATE: blending but for
+        # BLEND_COLOR, the constant color, whose clamping costs; DEPTH_STENCIL: depth
+        # and stencil tests; RASTER: culling, polygon offset, line width, rasterizer
+        # discard; OUTPUT: color mask, coverage, dither), version for all of them, so
+        # that draw.py's unchanged DrawSetup costs one comparison.
+        # Only this file's setters write those fields.
+        self.groups = [0] * NGROUPS
         self.version = 0
+
+    def changed(self, group):
+        self.groups[group] += 1
+        self.version += 1
 
 
 class StateMixin:
@@ -106,7 +141,7 @@ class StateMixin:
         if cap not in self._state.caps:
             return self._error(GL.INVALID_ENUM)
         self._state.caps[cap] = on
-        self._state.version += 1
+        self._state.changed(CAP_GROUPS[cap])
 
     def isEnabled(self, cap):
         cap = args.uint32(cap)
@@ -117,26 +152,26 @@ class StateMixin:
 
     # ------------------------------------------------------- viewport, scissor --
     def viewport(self, x, y, width, height):
-        x, y, w, h = (args.int32(v) for v in (x, y, width, height))
+        x, y, w, h = _int32s((x, y, width, height))
         if w < 0 or h < 0:
             return self._error(GL.INVALID_VALUE)
         # ES 3.0 §2.13.1: width and height are clamped to MAX_VIEWPORT_DIMS.
         self._state.viewport = [x, y, min(w, MAX_VIEWPORT_DIM), min(h, MAX_VIEWPORT_DIM)]
-        self._state.version += 1
+        self._state.changed(VIEW)
 
     def scissor(self, x, y, width, height):
-        x, y, w, h = (args.int32(v) for v in (x, y, width, height))
+        x, y, w, h = _int32s((x, y, width, height))
         if w < 0 or h < 0:
             return self._error(GL.INVALID_VALUE)
         self._state.scissor = [x, y, w, h]
-        self._state.version += 1
+        self._state.changed(VIEW)
 
     def depthRange(self, zNear, zFar):
         n, f = args.float32(zNear), args.float32(zFar)
         if n > f:   # WebGL 1.0 §6.12: near > far is INVALID_OPERATION
             return self._error(GL.INVALID_OPERATION)
         self._state.depth_range = [args.clamp01(n), args.clamp01(f)]
-        self._state.version += 1
+        self._state.changed(VIEW)
 
     # ------------------------------------------------------------------ depth --
     def depthFunc(self, func):
@@ -144,11 +179,11 @@ class StateMixin:
         if func not in COMPARE_FUNCS:
             return self._error(GL.INVALID_ENUM)
         self._state.depth_func = func
-        self._state.version += 1
+        self._state.changed(DEPTH_STENCIL)
 
     def depthMask(self, flag):
         self._state.depth_mask = args.boolean(flag)
-        self._state.version += 1
+        self._state.changed(DEPTH_STENCIL)
 
     def clearDepth(self, depth):
         self._state.clear_depth = args.clamp01(args.float32(depth))
@@ -175,7 +210,7 @@ class StateMixin:
             return self._error(GL.INVALID_ENUM)
         for f in faces:
             f.func, f.ref, f.value_mask = func, ref, mask
-        self._state.version += 1
+        self._state.changed(DEPTH_STENCIL)
 
     def stencilOp(self, fail, zfail, zpass):
         self.stencilOpSeparate(GL.FRONT_AND_BACK, fail, zfail, zpass)
@@ -190,7 +225,7 @@ class StateMixin:
             return self._error(GL.INVALID_ENUM)
         for f in faces:
             f.sfail, f.dpfail, f.dppass = ops
-        self._state.version += 1
+        self._state.changed(DEPTH_STENCIL)
 
     def stencilMask(self, mask):
         self.stencilMaskSeparate(GL.FRONT_AND_BACK, mask)
@@ -202,7 +237,7 @@ class StateMixin:
             return
         for f in faces:
             f.write_mask = mask
-        self._state.version += 1
+        self._state.changed(DEPTH_STENCIL)
 
     def clearStencil(self, s):
         self._state.clear_stencil = args.int32(s)
@@ -220,13 +255,15 @@ class StateMixin:
         if rgb not in allowed or alpha not in allowed:
             return self._error(GL.INVALID_ENUM)
         self._state.blend_eq = [rgb, alpha]
-        self._state.version += 1
+        self._state.changed(BLEND_STATE)
 
     def blendFunc(self, sfactor, dfactor):
         self.blendFuncSeparate(sfactor, dfactor, sfactor, dfactor)
 
     def blendFuncSeparate(self, srcRGB, dstRGB, srcAlpha, dstAlpha):
-        f = [args.uint32(v) for v in (srcRGB, dstRGB, srcAlpha, dstAlpha)]
+        f = [srcRGB, dstRGB, srcAlpha, dstAlpha]
+        if not plain_ints(f):
+            f = [args.uint32(v) for v in f]
         if any(v not in BLEND_FACTORS for v in f):
             return self._error(GL.INVALID_ENUM)
         # ES 2.0 §4.1.6: SRC_ALPHA_SATURATE is a source factor only; ES 3.0 lifts that.
@@ -237,17 +274,17 @@ class StateMixin:
                 or (f[0] in _CONST_ALPHA and f[1] in _CONST_COLOR)):
             return self._error(GL.INVALID_OPERATION)
         self._state.blend_func = f
-        self._state.version += 1
+        self._state.changed(BLEND_STATE)
 
     def blendColor(self, red, green, blue, alpha):
         c = [args.float32(v) for v in (red, green, blue, alpha)]
         # GLclampf in WebGL 1 (ES 2.0 clamps on entry); ES 3.0 stores it unclamped.
         self._state.blend_color = c if self._webgl2 else list(map(args.clamp01, c))
-        self._state.version += 1
+        self._state.changed(BLEND_COLOR)
 
     def colorMask(self, red, green, blue, alpha):
         self._state.color_mask = [args.boolean(v) for v in (red, green, blue, alpha)]
-        self._state.version += 1
+        self._state.changed(OUTPUT)
 
     def clearColor(self, red, green, blue, alpha):
         c = [args.float32(v) for v in (red, green, blue, alpha)]
@@ -259,30 +296,30 @@ class StateMixin:
         if mode not in FACES:
             return self._error(GL.INVALID_ENUM)
         self._state.cull_face = mode
-        self._state.version += 1
+        self._state.changed(RASTER)
 
     def frontFace(self, mode):
         mode = args.uint32(mode)
         if mode not in (GL.CW, GL.CCW):
             return self._error(GL.INVALID_ENUM)
         self._state.front_face = mode
-        self._state.version += 1
+        self._state.changed(RASTER)
 
     def lineWidth(self, width):
         w = args.float32(width)
         if not w > 0.0:       # also NaN
             return self._error(GL.INVALID_VALUE)
         self._state.line_width = w
-        self._state.version += 1
+        self._state.changed(RASTER)
 
     def polygonOffset(self, factor, units):
         self._state.polygon_offset = [args.float32(factor), args.float32(units)]
-        self._state.version += 1
+        self._state.changed(RASTER)
 
     def sampleCoverage(self, value, invert):
         self._state.sample_coverage = [args.clamp01(args.float32(value)),
                                        args.boolean(invert)]
-        self._state.version += 1
+        self._state.changed(OUTPUT)
 
     def hint(self, target, mode):
         target, mode = args.uint32(target), args.uint32(mode)

@@ -15,6 +15,7 @@ from .. import constants as GL
 from . import args
 from .buffers import source_range
 from .objects import WebGLProgram, WebGLUniformLocation
+from .state import plain_ints
 
 # matrix type -> (columns, rows)
 MATRIX_SHAPES = {GL.FLOAT_MAT2: (2, 2), GL.FLOAT_MAT3: (3, 3), GL.FLOAT_MAT4: (4, 4),
@@ -46,6 +47,17 @@ def _words(kind, values, u):
     if kind == "f":
         return values.astype(np.float32).view(np.uint32)
     return args.js_to_uint32(values)
+
+
+def _plain_floats(values):
+    """Every value is a float or an int in [0, 2^31) (which float64 holds exactly):
+    numpy's float32 array of them then holds args.float32 of each (one rounding
+    either way), so the common call needs no conversion per value."""
+    for v in values:
+        t = type(v)
+        if t is not float and (t is not int or not 0 <= v <= 0x7FFFFFFF):
+            return False
+    return True
 
 
 def _src_values(values, what, src_offset, src_length, webgl2):
@@ -156,12 +168,19 @@ def _uniform_value(u, words):
 
 
 def _make_scalar(kind, n):
+    conv = args.float32 if kind == "f" else (args.int32 if kind == "i" else args.uint32)
+    plain = _plain_floats if kind == "f" else plain_ints
+    # the values' type before they become float64: float32 rounds a float as
+    # args.float32 does
+    rounding = np.float32 if kind == "f" else np.float64
+
     def setter(self, location, *values):
         if len(values) != n:
             raise TypeError(f"uniform{n}{kind}: expected {n} values, got {len(values)}")
-        conv = args.float32 if kind == "f" else (args.int32 if kind == "i" else args.uint32)
-        self._uniform_set(location, kind, n, np.array([conv(v) for v in values],
-                                                      dtype=np.float64))
+        if not plain(values):      # the common call needs no conversion per value
+            values = [conv(v) for v in values]
+        self._uniform_set(location, kind, n,
+                          np.array(values, dtype=rounding).astype(np.float64))
     setter.__name__ = setter.__qualname__ = f"uniform{n}{kind}"
     setter.__doc__ = f"uniform{n}{kind}(location, {', '.join('xyzw'[:n])})"
     return setter
