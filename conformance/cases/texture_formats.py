@@ -17,8 +17,7 @@ unit of the 8-bit output.
 """
 import numpy as np
 
-from .util import (program, register, texture, draw_uv, uniforms, VS_TEX, rng,
-                   HALF_FLOAT_WHY)
+from .util import program, register, texture, draw_uv, uniforms, VS_TEX, rng
 
 _LINEAR_WHY = ("LINEAR filtering: llvmpipe's 8-bit filter weights / float weights "
                "rounding in the last bits; within 1/255 (module doc)")
@@ -212,13 +211,15 @@ def _name(ifmt, type):
     return f"texture_format_{ifmt.lower()}_{type.lower()}"
 
 
-_SRGB_WHY = ("llvmpipe decodes sRGB approximately (sRGB 117 -> 46, exactly 45.36); pygl "
-             "decodes by ES 3.0 eq. 3.26 exactly: within 1/255")
-# (internalformat, type) -> (tolerance, reason) of the NEAREST cases
+_SRGB_WHY = ("llvmpipe decodes sRGB with a cubic, not ES 3.0 eq. 3.26 (lp_bld_format_srgb.c: "
+             "k <= 15: k * float(1 / (12.6 * 255)), else 0.0023 + 0.0030 x + 0.6935 x^2 + "
+             "0.3012 x^3, x = k / 255, with FMAs; bit-exact on all 256 codes, measured): "
+             "117 -> 45.58 / 255 vs 45.36 / 255; pygl keeps eq. 3.26 because csrc's "
+             "pgl_srgb_decode (rendered sRGB texels) is generated from it: within 1/255")
+# (internalformat, type) -> (tolerance, reason) of the NEAREST cases (FLOAT -> half
+# rounds as llvmpipe does: no tolerance; pygl/webgl/texture_formats.py quantize)
 _TOLERANCE = {("SRGB8", "UNSIGNED_BYTE"): (1, _SRGB_WHY),
               ("SRGB8_ALPHA8", "UNSIGNED_BYTE"): (1, _SRGB_WHY)}
-for _f in ("R16F", "RG16F", "RGB16F", "RGBA16F"):
-    _TOLERANCE[(_f, "FLOAT")] = (1, HALF_FLOAT_WHY)
 
 for _ifmt, _format, _type, _kind in FORMATS:
     _tol, _why = _TOLERANCE.get((_ifmt, _type), (0, ""))

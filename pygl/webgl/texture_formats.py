@@ -326,7 +326,21 @@ def _rgb9e5(rgb):
 
 
 def _srgb_to_linear(c):
+    """ES 3.0 eq. 3.26 exactly (double); the reference of csrc's pgl_srgb_decode."""
     return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def _half_rtz(x):
+    """Values -> float16 rounded toward zero (finite overflow -> +-65504, inf and NaN
+    kept, denormals truncated), through float32 first, the type llvmpipe converts
+    from.  ES 3.0 §2.1.2 leaves the rounding open."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        x32 = x.astype(np.float32)
+        h = x32.astype(np.float16)
+        away = np.abs(h.astype(np.float32)) > np.abs(x32)   # rounded away from zero
+    bits = h.view(np.uint16).copy()
+    bits[away] -= np.uint16(1)                        # one half ulp toward zero
+    return bits.view(np.float16)
 
 
 def expand_bits(q, b):
@@ -376,8 +390,15 @@ def quantize(rgba, fmt):
     elif fmt.kind == "snorm":
         x = np.round(np.clip(np.nan_to_num(x), -1.0, 1.0) * 127.0) / 127.0
     elif fmt.kind == "srgb":
-        x = np.round(np.clip(np.nan_to_num(x), 0.0, 1.0) * 255.0) / 255.0
-        x[..., :3] = _srgb_to_linear(x[..., :3])
+        # alpha: code * float32(1 / 255), as llvmpipe converts an 8-bit unorm
+        # (measured: 126 of the 256 codes differ from the correctly rounded code / 255
+        # by an ulp, which LINEAR filtering can carry to the output).  RGB: ES 3.0 eq.
+        # 3.26.  DEVIATION: llvmpipe decodes with a cubic (lp_bld_format_srgb.c), e.g.
+        # 117 -> 45.58 / 255 where eq. 3.26 gives 45.36 / 255; kept exact here because
+        # csrc's pgl_srgb_decode (rendered sRGB texels) is generated from this function.
+        codes = np.round(np.clip(np.nan_to_num(x), 0.0, 1.0) * 255.0)
+        x = codes.astype(np.float32) * (np.float32(1) / np.float32(255))
+        x[..., :3] = _srgb_to_linear(codes[..., :3] / 255.0)
     elif fmt.kind == "depth":
         b = fmt.bits[0]
         d = np.clip(np.nan_to_num(x[..., 0]), 0.0, 1.0)
@@ -385,7 +406,12 @@ def quantize(rgba, fmt):
             d = np.round(d * ((1 << b) - 1)) / ((1 << b) - 1)
         x[..., 0] = d
     elif fmt.bits == "16":
-        x = x.astype(np.float16)
+        # Measured on llvmpipe 22.3 (4096 random float32 each, bit-exact): a FLOAT
+        # upload to RGBA16F rounds toward zero (-690.89 -> -690.5), as its render
+        # target writes to every 16F format do; R16F / RG16F / RGB16F uploads round
+        # to nearest even.  (Which Mesa upload path makes RGBA differ: not traced.)
+        with np.errstate(over="ignore"):              # overflow: +-inf (nearest)
+            x = _half_rtz(x) if fmt.base == "RGBA" else x.astype(np.float16)
     elif fmt.bits == "11_11_10":
         for c, mb in enumerate((6, 6, 5)):
             x[..., c] = _round_ufloat(x[..., c], mb)
