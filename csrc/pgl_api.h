@@ -386,8 +386,8 @@ void pgl_clear(const pgl_clear_args *c);
 /* Reads the rectangle [x, x+w) x [y, y+h) of s into out, bottom row first, one
  * element of the surface's storage per pixel (4 x uint8, 4 x float32, 4 x int32,
  * 4 x uint32, uint32 depth or uint8 stencil; rows out_row_bytes apart).  Multisampled
- * surfaces are resolved: RGBA8 by the box filter (the mean of the samples rounded half
- * up), RGBA32F by the float mean, each then converted back to the surface's encoding
+ * surfaces are resolved: RGBA8 by the box filter as llvmpipe computes it (the float
+ * mean of k/255, converted back like a write), RGBA32F by the float mean, each then converted back to the surface's encoding
  * (a resolved RGB565 or half value is one the format holds); every other storage by
  * taking sample 0 (ES 3.0 §4.3.3
  * leaves integer, depth and stencil resolves to one sample).  Pixels outside the

@@ -136,12 +136,16 @@ static size_t element_bytes(int32_t format)
 static void resolve_pixel(int32_t format, const pgl_color_layout *l, const uint8_t *p,
                           uint32_t S, uint8_t *out)
 {
-    if (format == PGL_FMT_RGBA8) {       /* rounded mean, (sum + S/2) / S */
+    if (format == PGL_FMT_RGBA8) {
+        /* llvmpipe's resolve (measured exact on all 65536 sample pairs x 6 coverage
+         * masks at 4x): a float sum of k * float(1/255) in sample order, times 1/S,
+         * back to unorm8 by the write conversion -- not the exact rounded mean (51, 51,
+         * 102, 102 gives 76, not 77) */
         for (int32_t c = 0; c < 4; c++) {
-            uint32_t sum = 0;
+            float sum = 0.0f;
             for (uint32_t k = 0; k < S; k++)
-                sum += p[4 * k + (uint32_t)c];
-            out[c] = l->requant[c][(sum + S / 2) / S];
+                sum += (float)p[4 * k + (uint32_t)c] * (1.0f / 255.0f);
+            out[c] = l->requant[c][pgl_unorm8(sum * (1.0f / (float)S))];
         }
     } else if (format == PGL_FMT_RGBA32F) {   /* float mean, summed in sample order */
         float v[4] = {0.0f, 0.0f, 0.0f, 0.0f}, t;

@@ -112,13 +112,25 @@ def test_linear_matches_reference(s, d):
     assert (got[~written] == before[~written]).all()
 
 
-def test_msaa_resolve_is_the_exact_box_filter():
+def llvmpipe_resolve(samples):
+    """llvmpipe's RGBA8 resolve (csrc/pgl_framebuffer.c): a float32 sum of k * (1/255)
+    in sample order, times 1/S, then unorm8 as t = v * (255/256) + 32768 in float32."""
+    f32 = np.float32
+    total = np.zeros(samples.shape[:-1], f32)
+    for k in range(samples.shape[-1]):
+        total = (total + samples[..., k].astype(f32) * f32(1 / 255)).astype(f32)
+    mean = (total * f32(1 / samples.shape[-1])).astype(f32)
+    t = (mean * f32(255 / 256) + f32(32768)).astype(f32)
+    return (t.view(np.uint32) & 0xFF).astype(np.int64)
+
+
+def test_msaa_resolve_is_llvmpipes_box_filter():
     gl = make()
     src = rgba8_fbo(3, 2, samples=4)
     dst = rgba8_fbo(3, 2, seed=9)
     assert blit(gl, src, dst, (0, 0, 3, 2), (0, 0, 3, 2)) == gl.NO_ERROR
-    samples = src.color().astype(np.int64)
-    assert dst.color()[:, :, 0].tolist() == ((samples.sum(axis=2) + 2) // 4).tolist()
+    samples = np.moveaxis(src.color(), 2, -1)       # (h, w, 4 channels, 4 samples)
+    assert dst.color()[:, :, 0].tolist() == llvmpipe_resolve(samples).tolist()
 
 
 def test_depth_and_stencil_blits_copy_elements():

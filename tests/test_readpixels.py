@@ -223,7 +223,9 @@ def test_antialiased_default_framebuffer_resolves():
     gl = make(w=1, h=1, antialias=True)
     gl._fb.color[:] = [200, 0, 10, 255, 100, 0, 10, 255, 0, 0, 11, 255, 0, 0, 11, 255]
     out, err = read(gl, 0, 0, 1, 1)
-    assert err == gl.NO_ERROR and out.tolist() == [75, 0, 11, 255]   # (10+10+11+11)/4
+    # llvmpipe's resolve: float mean of k/255, to unorm8 rounding half to even, so
+    # (10+10+11+11)/4 = 10.5 gives 10 (the exact rounded mean would be 11)
+    assert err == gl.NO_ERROR and out.tolist() == [75, 0, 10, 255]
 
 
 def test_framebuffer_errors():

@@ -247,13 +247,7 @@ register("texture_image_pil_l_to_luminance", _image_case(
 register("texture_image_pil_la_to_rg8", _image_case(
     lambda: _pil("LA", 4, 4), "RG8", "RG", "UNSIGNED_BYTE"), seeded=True)
 register("texture_image_numpy_float_to_rgba16f", _image_case(
-    _float_image, "RGBA16F", "RGBA", "HALF_FLOAT"), seeded=True, tol=1,
-    why="pygl bug, not llvmpipe's: a float image with type HALF_FLOAT is first converted "
-        "by the browser (the reference: float32 -> half, round to nearest even), but "
-        "pygl's image path (textures.py _unpack_image) skips that step and quantize "
-        "rounds RGBA16F toward zero as llvmpipe's own FLOAT upload does (one half ulp "
-        "lower, one 8-bit step in the drawn value); the fix: round the components to "
-        "float16 there when type is HALF_FLOAT: within 1/255")
+    _float_image, "RGBA16F", "RGBA", "HALF_FLOAT"), seeded=True)
 register("texture_image_numpy_float_to_rgba32f", _image_case(
     _float_image, "RGBA32F", "RGBA", "FLOAT"), seeded=True)
 register("texture_image_numpy_rgb565", _image_case(

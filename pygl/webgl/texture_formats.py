@@ -369,12 +369,18 @@ def quantize(rgba, fmt):
         x = np.clip(np.nan_to_num(rgba), 0.0, 1.0)
         if not fmt.bits:
             return np.round(x * 255.0).astype(np.uint8)
+        # Mesa converts to b bits through 8: round(x * 255), then round(v8 * (2^b - 1)
+        # / 255) (measured: all 1024 10-bit values, RGB5_A1 <- 2_10_10_10_REV; no
+        # ties occur); for 8-bit sources the same as rounding x to b bits directly.
+        # The result is one of the two nearest b-bit values, which ES 3.0 §2.1.6.2
+        # allows (rounding to nearest is only preferred), so pygl does as Mesa does.
+        v8 = np.round(x * 255.0)
         out = np.empty(x.shape, dtype=np.uint8)
         for c, b in enumerate(fmt.bits):
             if b == 0:
                 out[..., c] = 255
                 continue
-            q = np.round(x[..., c] * ((1 << b) - 1)).astype(np.int64)
+            q = np.round(v8[..., c] * ((1 << b) - 1) / 255.0).astype(np.int64)
             out[..., c] = expand_bits(q, b)
         return out
     if fmt.storage == INT32:

@@ -576,7 +576,7 @@ class TextureMixin:
         if kind in ("view", "none") and pbo is not None:
             return self._error(GL.INVALID_OPERATION)    # WebGL 2.0 §5.36: a PBO is bound
         if kind == "image":
-            return self._unpack_image(dims, w, h, d, format, fmt, src, flip, premul)
+            return self._unpack_image(dims, w, h, d, format, type, fmt, src, flip, premul)
         if kind == "none":                  # WebGL: initialized to 0
             return _initial_texel(fmt)
         if (flip or premul) and (dims == 3 or kind == "pbo"):
@@ -638,10 +638,11 @@ class TextureMixin:
             writeable=False)
         return view.reshape(d, h, w, bpp)
 
-    def _unpack_image(self, dims, w, h, d, format, fmt, src, flip, premul):
+    def _unpack_image(self, dims, w, h, d, format, type, fmt, src, flip, premul):
         """An image source upload (WebGL 2.0 §5.35): the sized form takes the
         sub-rectangle at (SKIP_PIXELS, SKIP_ROWS); 3D uploads take d images of height
-        IMAGE_HEIGHT (or h) stacked vertically."""
+        IMAGE_HEIGHT (or h) stacked vertically.  The image is first converted to
+        `type`, as a browser does: a half-float type rounds it to half (to nearest)."""
         _, rgba, whole = src
         store = self._state.pixel_store
         get = store.get
@@ -669,6 +670,8 @@ class TextureMixin:
             rgba[..., :3] *= rgba[..., 3:4] / (255.0 if fmt.storage in (F.INT32, F.UINT32)
                                                else 1.0)
         comp = _format_components(rgba, format)
+        if type in (GL.HALF_FLOAT, F.HALF_FLOAT_OES):
+            comp = comp.astype(np.float16).astype(np.float64)
         return self._finish(comp, format, fmt)
 
     def _finish(self, comp, format, fmt):
