@@ -18,6 +18,7 @@ import pygl
 import pygl.webgl.draw as draw_module
 from pygl.demo import make_program
 from pygl.typedarrays import Float32Array, Int16Array, Uint8Array, Uint16Array, Uint32Array
+from test_threads import Recorder
 
 # --------------------------------------------------------------- vertex threads --
 
@@ -77,18 +78,6 @@ def vertex_buffers(gl, program, ntri, seed=5):
             gl.vertexAttribPointer(loc, size, gltype, normalized, 0, 0)
         if name == "a_inst":
             gl.vertexAttribDivisor(loc, 1)
-
-
-class Recorder:
-    """Runs draws with PYGL_THREADS set before each one; keeps each draw's stats."""
-
-    def __init__(self, gl, monkeypatch, threads):
-        self.gl, self.mp, self.threads, self.stats = gl, monkeypatch, threads, []
-
-    def __call__(self, draw, *args):
-        self.mp.setenv("PYGL_THREADS", str(self.threads))
-        draw(*args)
-        self.stats.append(self.gl.pyglLastDrawStats())
 
 
 def vertex_scene(gl, run, slow=-1, trips=0):
