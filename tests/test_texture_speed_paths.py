@@ -80,13 +80,15 @@ void main() {
 QUAD = np.array([-1, -1, 1, -1, -1, 1, 1, 1], np.float32)
 
 
-def draw(mode, min_filter, mag_filter, wrap, anisotropy=None, size=64):
-    c = pygl.Canvas(size, size)
-    gl = c.getContext("webgl2", antialias=False)
+def quad_context(fs, mode, anisotropy, size):
+    """A size x size WebGL 2 context set up to draw a full-screen quad with the fragment
+    shader fs (its uniform `mode` set), with anisotropic filtering available when
+    `anisotropy` is given."""
+    gl = pygl.Canvas(size, size).getContext("webgl2", antialias=False)
     if anisotropy is not None:
         assert gl.getExtension("EXT_texture_filter_anisotropic") is not None
     p = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, FS)):
+    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, fs)):
         s = gl.createShader(kind)
         gl.shaderSource(s, src)
         gl.compileShader(s)
@@ -97,11 +99,23 @@ def draw(mode, min_filter, mag_filter, wrap, anisotropy=None, size=64):
     assert gl.getProgramParameter(p, gl.LINK_STATUS), gl.getProgramInfoLog(p)
     gl.useProgram(p)
     gl.uniform1i(gl.getUniformLocation(p, "mode"), mode)
-    b = gl.createBuffer()
-    gl.bindBuffer(gl.ARRAY_BUFFER, b)
+    gl.bindBuffer(gl.ARRAY_BUFFER, gl.createBuffer())
     gl.bufferData(gl.ARRAY_BUFFER, QUAD, gl.STATIC_DRAW)
     gl.enableVertexAttribArray(0)
     gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    return gl
+
+
+def draw_quad(gl, size):
+    """Draws the quad and reads the size x size pixels back."""
+    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
+    out = np.zeros((size, size, 4), np.uint8)
+    gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, out)
+    return out
+
+
+def draw(mode, min_filter, mag_filter, wrap, anisotropy=None, size=64):
+    gl = quad_context(FS, mode, anisotropy, size)
     texels = np.random.default_rng(5).integers(0, 256, (23, 37, 4), dtype=np.uint8)
     gl.bindTexture(gl.TEXTURE_2D, gl.createTexture())
     gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, 37, 23, 0, gl.RGBA, gl.UNSIGNED_BYTE, texels)
@@ -112,10 +126,7 @@ def draw(mode, min_filter, mag_filter, wrap, anisotropy=None, size=64):
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, wrap[1])
     if anisotropy is not None:
         gl.texParameterf(gl.TEXTURE_2D, MAX_ANISOTROPY, anisotropy)
-    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
-    out = np.zeros((size, size, 4), np.uint8)
-    gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, out)
-    return out
+    return draw_quad(gl, size)
 
 
 CASES = [(0, GL.LINEAR_MIPMAP_LINEAR, GL.LINEAR, (GL.REPEAT, GL.REPEAT)),
@@ -165,26 +176,7 @@ void main() {
 
 
 def draw_cube(mode, min_filter, mag_filter, anisotropy=None, size=64):
-    c = pygl.Canvas(size, size)
-    gl = c.getContext("webgl2", antialias=False)
-    if anisotropy is not None:
-        assert gl.getExtension("EXT_texture_filter_anisotropic") is not None
-    p = gl.createProgram()
-    for kind, src in ((gl.VERTEX_SHADER, VS), (gl.FRAGMENT_SHADER, CUBE_FS)):
-        sh = gl.createShader(kind)
-        gl.shaderSource(sh, src)
-        gl.compileShader(sh)
-        assert gl.getShaderParameter(sh, gl.COMPILE_STATUS), gl.getShaderInfoLog(sh)
-        gl.attachShader(p, sh)
-    gl.bindAttribLocation(p, 0, "pos")
-    gl.linkProgram(p)
-    gl.useProgram(p)
-    gl.uniform1i(gl.getUniformLocation(p, "mode"), mode)
-    b = gl.createBuffer()
-    gl.bindBuffer(gl.ARRAY_BUFFER, b)
-    gl.bufferData(gl.ARRAY_BUFFER, QUAD, gl.STATIC_DRAW)
-    gl.enableVertexAttribArray(0)
-    gl.vertexAttribPointer(0, 2, gl.FLOAT, False, 0, 0)
+    gl = quad_context(CUBE_FS, mode, anisotropy, size)
     rng = np.random.default_rng(7)
     gl.bindTexture(gl.TEXTURE_CUBE_MAP, gl.createTexture())
     for face in range(6):
@@ -196,10 +188,7 @@ def draw_cube(mode, min_filter, mag_filter, anisotropy=None, size=64):
     gl.texParameteri(gl.TEXTURE_CUBE_MAP, gl.TEXTURE_MAG_FILTER, mag_filter)
     if anisotropy is not None:
         gl.texParameterf(gl.TEXTURE_CUBE_MAP, MAX_ANISOTROPY, anisotropy)
-    gl.drawArrays(gl.TRIANGLE_STRIP, 0, 4)
-    out = np.zeros((size, size, 4), np.uint8)
-    gl.readPixels(0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, out)
-    return out
+    return draw_quad(gl, size)
 
 
 @pytest.mark.parametrize("mode,min_filter,mag_filter", [
