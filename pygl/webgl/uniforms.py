@@ -77,7 +77,7 @@ class UniformMixin:
             return None
         loc = args.obj(location, WebGLUniformLocation, "uniform location")
         program = self._current_program
-        if (loc._program._ctx is not self or program is None or loc._program is not program
+        if (not self._owns(loc._program) or program is None or loc._program is not program
                 or loc._link_count != program._link_count):
             self._error(GL.INVALID_OPERATION)
             return None
