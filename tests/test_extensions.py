@@ -328,6 +328,29 @@ def test_webgl2_allows_the_extension_in_100_shaders():
     assert (r.ok, r.info_log) == (True, "")
 
 
+FS300 = ("#version 300 es\n#extension {} : {}\nprecision mediump float;\nout vec4 c;\n"
+         "void main() {{ c = vec4(dFdx(gl_FragCoord.x)); }}\n")
+
+
+# ANGLE's ExtensionBehavior.cpp lists OES_standard_derivatives for ESSL 100 only, so in a
+# 300 es shader the directive names no supported extension: require fails, the rest
+# warn, and dFdx (core in 3.00) compiles either way, with no "being used" warning.
+@pytest.mark.parametrize("behaviour, ok, log", [
+    ("require", False, f"ERROR: 0:2: '{DERIV}' : extension is not supported\n"),
+    ("enable", True, f"WARNING: 0:2: '{DERIV}' : extension is not supported\n"),
+    ("warn", True, f"WARNING: 0:2: '{DERIV}' : extension is not supported\n"),
+    ("disable", True, f"WARNING: 0:2: '{DERIV}' : extension is not supported\n"),
+])
+def test_derivatives_directive_in_300_es_is_not_supported(behaviour, ok, log):
+    r = compile_shader(FS300.format(DERIV, behaviour), "fragment", 2)
+    assert (r.ok, r.info_log) == (ok, log)
+
+
+def test_all_disable_in_300_es_is_silent():
+    r = compile_shader(FS300.format("all", "disable"), "fragment", 2)
+    assert (r.ok, r.info_log) == (True, "")
+
+
 def test_cache_distinguishes_extension_sets():
     src = f"#extension {DERIV} : require\n" + BODY
     without, with_ = compile_shader(src, "fragment", 1), compile_shader(src, "fragment", 1,

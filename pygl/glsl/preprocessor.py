@@ -23,6 +23,14 @@ from .lexer import (INT_RE, MAX_TOKEN_LENGTH, PPToken, Token, classify, parse_in
 
 BEHAVIOURS = ("require", "enable", "warn", "disable")
 
+# The shading-language versions in which an extension's #extension directive names a
+# supported extension, as ANGLE's CheckExtensionVersion table has them
+# (src/compiler/translator/ExtensionBehavior.cpp, LIST_EXTENSIONS: "OES_standard_derivatives,
+# 100, 100").  GLSL ES 3.00 made derivatives core (section 8.8), so in a 300 es shader the
+# directive falls through to "extension is not supported": an error for require, a warning
+# otherwise, exactly as for an unknown name (ANGLE's TDirectiveHandler::handleExtension).
+EXTENSION_VERSIONS = {"GL_OES_standard_derivatives": (100, 100)}
+
 # Hostile-input bounds: a shader may not make the compiler do unbounded work.
 MAX_EXPANDED_TOKENS = 200_000       # tokens produced by macro replacement, in total
 MAX_ARGUMENT_NESTING = 64           # F(G(H(...))) pre-expansion depth (Python recursion)
@@ -743,12 +751,18 @@ class _Preprocessor:
             self.extensions["all"] = behaviour
             for ext in self.supported:
                 self.extensions[ext] = behaviour
-        elif name in self.supported:
+        elif name in self.supported and self._version_has(name):
             self.extensions[name] = behaviour
         elif behaviour == "require":
             self.error(rest[0], "extension is not supported")
         else:
             self.warning(rest[0], "extension is not supported")
+
+    def _version_has(self, name):
+        """Whether #extension may name `name` in the shader's version (ANGLE's
+        CheckExtensionVersion; extensions not in the table have no version bound)."""
+        low, high = EXTENSION_VERSIONS.get(name, (100, 300))
+        return low <= self.version <= high
 
     # ------------------------------------------------------------------ driver
 
