@@ -94,15 +94,16 @@ S = {  # stage bits (pgl_api.h pgl_stage)
 OP_MOV, OP_CONST = 1, 4
 
 
-@pytest.fixture(scope="module")
-def lib(tmp_path_factory):
+def build_harness(d, name, extra_cdef=""):
+    """Compiles the back end with the fake VM and the driver into d/lib<name>.so: (ffi,
+    lib) with pgl_api.h, the harness functions and extra_cdef (more functions of the
+    C files) declared."""
     if shutil.which("gcc") is None:
         pytest.skip("gcc not available")
-    d = tmp_path_factory.mktemp("backend")
     (d / "fakevm.c").write_text("#include <stdint.h>\n"
                                 "extern int64_t harness_fs_runs, harness_fs_lanes;\n" + FAKE_VM)
     (d / "driver.c").write_text(DRIVER)
-    so = d / "libbackend.so"
+    so = d / f"lib{name}.so"
     cmd = ["gcc", "-std=c11", "-O1", "-Wall", "-Wextra", "-Werror", "-ffp-contract=off",
            "-fno-math-errno", "-shared", "-fPIC", "-I", CSRC, "-o", str(so),
            str(d / "fakevm.c"), str(d / "driver.c")]
@@ -113,8 +114,13 @@ def lib(tmp_path_factory):
     with open(os.path.join(CSRC, "pgl_api.h")) as f:
         ffi.cdef(f.read())
     ffi.cdef("int32_t harness_draw(pgl_draw *d, int32_t kind, const float *v, int32_t n,"
-             " int32_t nvary); extern int64_t harness_fs_runs, harness_fs_lanes;")
+             " int32_t nvary); extern int64_t harness_fs_runs, harness_fs_lanes;" + extra_cdef)
     return ffi, ffi.dlopen(str(so))
+
+
+@pytest.fixture(scope="module")
+def lib(tmp_path_factory):
+    return build_harness(tmp_path_factory.mktemp("backend"), "backend")
 
 
 class Target:

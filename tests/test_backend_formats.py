@@ -6,15 +6,11 @@ Expectations are exact, from independent numpy models of the rules that
 csrc/pgl_color_formats.c documents (llvmpipe's, measured with moderngl); the last tests
 compare with llvmpipe itself where a renderbuffer of the format can be drawn into.
 """
-import os
-import shutil
-import subprocess
 
 import numpy as np
 import pytest
-from cffi import FFI
 
-from test_backend import BACKEND_FILES, CSRC, DRIVER, FAKE_VM, GL, OP_CONST, S, Target
+from test_backend import GL, OP_CONST, S, Target, build_harness
 
 from pygl.webgl.texture_formats import _srgb_to_linear
 
@@ -36,25 +32,7 @@ uint32_t pgl_srgb_code(float linear);
 
 @pytest.fixture(scope="module")
 def lib(tmp_path_factory):
-    if shutil.which("gcc") is None:
-        pytest.skip("gcc not available")
-    d = tmp_path_factory.mktemp("formats")
-    (d / "fakevm.c").write_text("#include <stdint.h>\n"
-                                "extern int64_t harness_fs_runs, harness_fs_lanes;\n" + FAKE_VM)
-    (d / "driver.c").write_text(DRIVER)
-    so = d / "libformats.so"
-    cmd = ["gcc", "-std=c11", "-O1", "-Wall", "-Wextra", "-Werror", "-ffp-contract=off",
-           "-fno-math-errno", "-shared", "-fPIC", "-I", CSRC, "-o", str(so),
-           str(d / "fakevm.c"), str(d / "driver.c")]
-    cmd += [os.path.join(CSRC, f) for f in BACKEND_FILES] + ["-lm"]
-    cmd += os.environ.get("PGL_TEST_CFLAGS", "").split()
-    subprocess.run(cmd, check=True, capture_output=True, text=True)
-    ffi = FFI()
-    with open(os.path.join(CSRC, "pgl_api.h")) as f:
-        ffi.cdef(f.read())
-    ffi.cdef("int32_t harness_draw(pgl_draw *d, int32_t kind, const float *v, int32_t n,"
-             " int32_t nvary); extern int64_t harness_fs_runs, harness_fs_lanes;" + HELPERS)
-    return ffi, ffi.dlopen(str(so))
+    return build_harness(tmp_path_factory.mktemp("formats"), "formats", HELPERS)
 
 
 # ------------------------------------------------------------------ numpy models ----
@@ -255,7 +233,7 @@ def test_srgb_tables_round_trip(lib):
 def test_low_precision_write_exact(lib, name, bits):
     fb = Fb(lib, 4, 4)
     absent = 8 if bits[3] == 0 else 0
-    arr = fb.color_surface(0, "RGBA8", "UNORM", bits, absent, fill=7)
+    fb.color_surface(0, "RGBA8", "UNORM", bits, absent, fill=7)
     vals = np.stack([EDGE, EDGE[::-1], np.roll(EDGE, 3), np.roll(EDGE, 7)], -1)
     fb.d.dither = 0
     got = pixels_of(fb, vals)
@@ -299,7 +277,7 @@ def test_float_writes_exact(lib):
     fb = Fb(lib, 4, 4)
     vals = np.array([[2.5, -1.0, np.inf, 1e30], [65520, 2051, 3e-8, -70000],
                      [0.1, 1 / 3, -0.5, 65504], [np.nan, -np.inf, 1.0009765625, 2 ** -20]], f32)
-    a32 = fb.color_surface(0, "RGBA32F")
+    fb.color_surface(0, "RGBA32F")
     got = pixels_of(fb, vals)
     assert np.array_equal(got, vals, equal_nan=True)      # float32: unclamped, as is
     fb = Fb(lib, 4, 4)
